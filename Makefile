@@ -1,0 +1,40 @@
+# make reproduce: set up .venv from pinned requirements, then run every figure.
+# make test: the same set-up, then the tests (unit, physics, and the workflow on config/ci.yaml).
+PYTHON ?= python3
+VENV := .venv
+BIN := $(abspath $(VENV))/bin
+STAMP := $(VENV)/.installed
+CORES ?= 2
+export PATH := $(BIN):$(PATH)
+
+.PHONY: reproduce test lint format bench clean
+
+$(STAMP): requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.txt
+	$(BIN)/python -m pip install --quiet --no-deps -e .
+	touch $@
+
+reproduce: $(STAMP)
+	snakemake --cores $(CORES)
+
+test: $(STAMP)
+	pytest -q
+
+lint: $(STAMP)
+	ruff check .
+	ruff format --check .
+	snakefmt --check Snakefile workflow/rules
+	snakemake --lint --cores 1
+
+format: $(STAMP)
+	ruff format .
+	ruff check --fix .
+	snakefmt Snakefile workflow/rules
+
+bench: $(STAMP)
+	python benchmarks/bench_pt.py
+
+clean:
+	rm -rf results .snakemake

@@ -1,0 +1,37 @@
+# Tiny configuration for the tests: every figure kind of the PT model in well under a minute.
+results: results
+
+scenes:
+  pt_cuspy:
+    model: pt
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
+    temperatures: [0, 0.003, 0.01]
+    gdot: {logspace: [-2, -1, 4]}
+    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
+    seed: 1
+  pt_smooth:
+    model: pt
+    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
+    temperatures: [0, 0.01]
+    gdot: {logspace: [-2, -1, 4]}
+    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
+    seed: 2
+  pt_omega:
+    model: pt
+    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
+    temperatures: [0, 0.01]
+    gdot: {logspace: [-2, -1, 4]}
+    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
+    seed: 3
+  pt_tau:
+    model: pt
+    params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.01}
+    temperatures: [0]
+    gdot: [1.0e-3, 0.5]
+    seed: 4
+
+figures:
+  fig06_1pla1: {kind: flow_collapse, scenes: [pt_cuspy], psi: 0.75, inv_alpha: 0.5}
+  fig07_1pla2: {kind: flow_collapse, scenes: [pt_smooth], psi: 1.3333333333333333, inv_alpha: 0.6666666666666666}
+  fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 1500}
+  fig11_1pla1intermedia: {kind: flow_collapse, scenes: [pt_omega], psi: 1.1, inv_alpha: 0.6}

@@ -1,0 +1,1 @@
+"""Analyses of flow curves: aggregation, the T = 0 fit, the thermal-rounding collapse."""

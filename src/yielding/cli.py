@@ -1,0 +1,229 @@
+"""The ``yielding`` command: one simulation point, a trajectory, aggregation, fits and figures.
+
+yielding simulate pt T=0.001 gdot=1e-3 seed=1 --out point.parquet
+yielding simulate --help            # models, parameters, defaults
+yielding check-config config/config.yaml
+"""
+
+import argparse
+import json
+import logging
+import re
+import sys
+
+import jsonschema
+import pandas as pd
+
+from . import config as cfg
+from .io import provenance, read_parquets, write_parquet
+from .models import MODELS
+
+log = logging.getLogger("yielding")
+
+
+def _point_schema(model: str, extra: dict) -> dict:
+    """Schema of the ``key=value`` arguments of one point of ``model``."""
+    defs = cfg.load_schema()["$defs"]
+    drive = MODELS[model].DRIVE
+    scene = defs["scene"]["properties"]
+    props = {
+        "T": {**scene["temperatures"]["items"], "default": 0.0, "description": "temperature"},
+        drive: {**defs["grid"]["oneOf"][0]["items"], "description": scene[drive]["description"]},
+        "seed": {**scene["seed"], "default": 0},
+        **defs[f"{model}_params"]["properties"],
+        **extra,
+    }
+    return {"type": "object", "additionalProperties": False, "required": [drive], "properties": props}
+
+
+def _parse_value(text: str):
+    if re.fullmatch(r"[-+]?\d+", text):
+        return int(text)
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def parse_assignments(model: str, assignments: list[str], extra: dict) -> dict:
+    """Validated ``key=value`` arguments with defaults filled in; :class:`ConfigError` names the bad one."""
+    if model not in MODELS:
+        raise cfg.ConfigError(f"model {model!r} is unknown; models: {sorted(MODELS)}")
+    values = {}
+    for item in assignments:
+        key, sep, text = item.partition("=")
+        if not sep:
+            raise cfg.ConfigError(f"argument {item!r} is not key=value")
+        values[key] = _parse_value(text)
+    schema = _point_schema(model, extra)
+    for key in values:
+        if key not in schema["properties"]:
+            raise cfg.ConfigError(f"key {key!r} is unknown for model {model}; keys: {sorted(schema['properties'])}")
+    for key, sub in schema["properties"].items():
+        if key not in values and "default" in sub:
+            values[key] = sub["default"]
+    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(schema).iter_errors(values))
+    if error is not None:
+        raise cfg.ConfigError(cfg.error_message(error))
+    for key, sub in schema["properties"].items():
+        if sub.get("type") == "number":
+            values[key] = float(values[key])
+    return values
+
+
+def _split(model: str, values: dict, extra: dict):
+    """(model parameters, point keys) of a validated assignment."""
+    params_keys = cfg.load_schema()["$defs"][f"{model}_params"]["properties"]
+    params = {k: values[k] for k in params_keys}
+    for key, value, why in MODELS[model].check_params(params):
+        raise cfg.ConfigError(f"key {key} = {value!r}: {why}")
+    rest = {k: v for k, v in values.items() if k not in params_keys}
+    return params, rest
+
+
+def _parameter_help() -> str:
+    defs = cfg.load_schema()["$defs"]
+    lines = ["models and their parameters (key=value, default in brackets):"]
+    for model, mod in MODELS.items():
+        lines.append(f"\n  {model}: {defs[f'{model}_params']['description']}")
+        lines.append(f"    {mod.DRIVE} (required): driving value; T [0]: temperature; seed [0]")
+        for key, sub in defs[f"{model}_params"]["properties"].items():
+            lines.append(f"    {key} [{sub.get('default')}]: {sub.get('description', '')}")
+    lines.append("\n  accuracy (every model):")
+    for key, sub in defs["accuracy"]["properties"].items():
+        lines.append(f"    {key} [{sub.get('default')}]: {sub.get('description', '')}")
+    return "\n".join(lines)
+
+
+def cmd_simulate(args) -> None:
+    from .simulate import simulate_point
+    from .steady import Accuracy
+
+    acc_props = cfg.load_schema()["$defs"]["accuracy"]["properties"]
+    values = parse_assignments(args.model, args.assignments, acc_props)
+    params, rest = _split(args.model, values, acc_props)
+    accuracy = Accuracy(**{k: rest.pop(k) for k in acc_props})
+    drive = MODELS[args.model].DRIVE
+    row = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy)
+    row["scene"] = args.scene
+    write_parquet(pd.DataFrame([row]), args.out)
+
+
+TRAJECTORY_KEYS = {
+    "strain": {"type": "number", "exclusiveMinimum": 0, "default": 3.0, "description": "driver advance b gdot t"},
+    "samples": {"type": "integer", "minimum": 10, "default": 2000, "description": "snapshots recorded"},
+}
+
+
+def cmd_trajectory(args) -> None:
+    from .models import pt
+    from .noise import point_rng
+
+    if args.model != "pt":
+        raise cfg.ConfigError(f"model {args.model!r}: trajectories are recorded for pt only")
+    values = parse_assignments(args.model, args.assignments, TRAJECTORY_KEYS)
+    params, rest = _split(args.model, values, TRAJECTORY_KEYS)
+    rng = point_rng(rest["seed"], cfg.fmt(rest["T"]), cfg.fmt(rest["gdot"]))
+    data = pt.trajectory(params, rest["gdot"], rest["strain"], rest["samples"], rng, T=rest["T"])
+    df = pd.DataFrame(data).assign(gdot=rest["gdot"], T=rest["T"], seed=rest["seed"], scene=args.scene, **params)
+    write_parquet(df.assign(**provenance()), args.out)
+
+
+def cmd_aggregate(args) -> None:
+    from .analysis.flowcurve import flow_curve
+
+    write_parquet(flow_curve(read_parquets(args.inputs)), args.out)
+
+
+def cmd_fit_t0(args) -> None:
+    from .analysis.fits import fit_t0
+
+    table = pd.read_parquet(args.flowcurve)
+    fit = fit_t0(table, gdot_min=args.gdot_min, gdot_max=args.gdot_max)
+    write_parquet(pd.DataFrame([{**fit, "scene": args.scene, **provenance()}]), args.out)
+
+
+def cmd_figure(args) -> None:
+    from .figures import FIGURES
+
+    spec = json.loads(args.spec)
+    FIGURES[spec["kind"]](args.name, spec, args.inputs, args.out)
+
+
+def cmd_check_config(args) -> None:
+    import yaml
+
+    try:
+        config = yaml.safe_load(open(args.config))
+    except yaml.YAMLError as err:
+        raise cfg.ConfigError(f"{args.config} is not valid YAML: {err}") from None
+    config = cfg.validate(config)
+    n = sum(len(cfg.scene_points(config, s)) for s in config["scenes"])
+    print(f"{args.config}: valid; {len(config['scenes'])} scenes, {n} points, {len(config['figures'])} figures")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="yielding", description=__doc__, formatter_class=argparse.RawTextHelpFormatter
+    )
+    parser.add_argument("--log-level", default="INFO", help="logging level (stderr)")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    raw = argparse.RawDescriptionHelpFormatter
+    p = sub.add_parser(
+        "simulate", help="run one point to its steady state", epilog=_parameter_help(), formatter_class=raw
+    )
+    p.add_argument("model", help=f"one of {sorted(MODELS)}")
+    p.add_argument("assignments", nargs="*", metavar="key=value")
+    p.add_argument("--out", required=True, help="Parquet file of the result (written atomically)")
+    p.add_argument("--scene", default="", help="scene name recorded with the result")
+    p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser(
+        "trajectory", help="record x(t), w(t) of the pt model", epilog=_parameter_help(), formatter_class=raw
+    )
+    p.add_argument("model")
+    p.add_argument("assignments", nargs="*", metavar="key=value")
+    p.add_argument("--out", required=True)
+    p.add_argument("--scene", default="")
+    p.set_defaults(func=cmd_trajectory)
+
+    p = sub.add_parser("aggregate", help="collect points into a flow-curve table")
+    p.add_argument("inputs", nargs="+")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_aggregate)
+
+    p = sub.add_parser("fit-t0", help="fit gdot = A (sigma - sigma_c)^beta to the T = 0 flow curve")
+    p.add_argument("flowcurve")
+    p.add_argument("--gdot-min", type=float, default=0.0)
+    p.add_argument("--gdot-max", type=float, default=float("inf"))
+    p.add_argument("--scene", default="")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_fit_t0)
+
+    p = sub.add_parser("figure", help="draw one figure (PDF, PNG and the Parquet of its numbers)")
+    p.add_argument("name", help="figNN_LABEL")
+    p.add_argument("inputs", nargs="+")
+    p.add_argument("--spec", required=True, help="the figure's config entry, as JSON")
+    p.add_argument("--out", required=True, help="the PDF; the PNG and Parquet go beside it")
+    p.set_defaults(func=cmd_figure)
+
+    p = sub.add_parser("check-config", help="validate a config file and count its points")
+    p.add_argument("config")
+    p.set_defaults(func=cmd_check_config)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    try:
+        args.func(args)
+    except cfg.ConfigError as err:
+        print(f"yielding {args.command}: {err}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

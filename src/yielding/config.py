@@ -1,0 +1,182 @@
+"""The pipeline's configuration: schema validation, physical checks, and the points a scene asks for.
+
+The JSON schema ``config.schema.yaml`` (next to this file) is the one source of every key,
+type, range and default; the workflow validates with it through ``snakemake.utils.validate``
+and the CLI through :func:`validate`. :func:`check` adds what a schema cannot say (a figure
+that names a missing scene, values that collide once formatted, physical limits), and
+:func:`error_message` turns a schema error into a message that names the key and the value.
+"""
+
+import copy
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import jsonschema
+import numpy as np
+import yaml
+
+from .models import MODELS
+
+SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
+
+
+class ConfigError(ValueError):
+    """A configuration the pipeline refuses, with the offending key and value in the message."""
+
+
+def load_schema() -> dict:
+    return yaml.safe_load(SCHEMA_PATH.read_text())
+
+
+def fmt(x: float) -> str:
+    """The wildcard form of a number: ``%.6g`` (``0.3``, ``1e-05``), never a float repr."""
+    return f"{float(x):.6g}"
+
+
+def key_path(path) -> str:
+    """``scenes.pt.temperatures[0]`` from a jsonschema path."""
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "(top level)"
+
+
+def _leaf(error: jsonschema.ValidationError) -> jsonschema.ValidationError:
+    """The most specific cause of a ``oneOf``/``anyOf`` failure."""
+    while error.context:
+        error = max(error.context, key=lambda e: (len(e.absolute_path), -len(e.context)))
+    return error
+
+
+def error_message(error: jsonschema.ValidationError) -> str:
+    error = _leaf(error)
+    where = key_path(error.absolute_path)
+    value = error.instance
+    if error.validator == "additionalProperties":
+        allowed = sorted(error.schema.get("properties", {}))
+        unknown = sorted(set(value) - set(allowed)) if isinstance(value, dict) else value
+        return f"config key {where}: unknown key(s) {unknown}; allowed: {allowed}"
+    hint = ""
+    if isinstance(value, str) and re.fullmatch(r"[-+]?\d+(\.\d*)?[eE][-+]?\d+", value):
+        hint = f" (YAML reads {value} as a string: write it with a decimal point, e.g. 1.0e-5)"
+    desc = error.schema.get("description") if isinstance(error.schema, dict) else None
+    return f"config key {where} = {value!r}: {error.message}{hint}" + (f" [{desc}]" if desc else "")
+
+
+def validate(config: dict) -> dict:
+    """A copy of ``config`` with defaults filled in, or :class:`ConfigError` (schema, then :func:`check`)."""
+    config = copy.deepcopy(config)
+    schema = load_schema()
+    validator_cls = jsonschema.validators.validator_for(schema)
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for key, sub in properties.items():
+                if isinstance(sub, dict) and "default" in sub:
+                    instance.setdefault(key, copy.deepcopy(sub["default"]))
+        yield from validator_cls.VALIDATORS["properties"](validator, properties, instance, schema)
+
+    filling = jsonschema.validators.extend(validator_cls, {"properties": set_defaults})
+    error = jsonschema.exceptions.best_match(filling(schema).iter_errors(config))
+    if error is not None:
+        raise ConfigError(error_message(error))
+    check(config)
+    return config
+
+
+def grid_values(spec) -> list[float]:
+    """The values of a driving grid: a list, or ``{logspace: [first_exponent, last_exponent, count]}``."""
+    if isinstance(spec, dict):
+        start, stop, num = spec["logspace"]
+        return [float(v) for v in np.logspace(start, stop, int(num))]
+    return [float(v) for v in spec]
+
+
+def _unique_formatted(values, where: str) -> None:
+    seen = {}
+    for i, v in enumerate(values):
+        s = fmt(v)
+        if s in seen:
+            raise ConfigError(f"config key {where}: values {values[seen[s]]!r} and {v!r} are the same point ({s})")
+        seen[s] = i
+
+
+def check(config: dict) -> None:
+    """What the schema cannot say; raises :class:`ConfigError` naming the key and value."""
+    scenes = config["scenes"]
+    for name, scene in scenes.items():
+        model = MODELS[scene["model"]]
+        _unique_formatted(scene["temperatures"], f"scenes.{name}.temperatures")
+        drive = model.DRIVE
+        _unique_formatted(grid_values(scene[drive]), f"scenes.{name}.{drive}")
+        for key, value, why in model.check_params(scene["params"]):
+            raise ConfigError(f"config key scenes.{name}.params.{key} = {value!r}: {why}")
+    for fig, spec in config["figures"].items():
+        for i, scene in enumerate(spec["scenes"]):
+            if scene not in scenes:
+                raise ConfigError(
+                    f"config key figures.{fig}.scenes[{i}] = {scene!r}: no such scene (scenes: {sorted(scenes)})"
+                )
+        scene = scenes[spec["scenes"][0]]
+        temps = scene["temperatures"]
+        where = f"figures.{fig}.scenes[0] = {spec['scenes'][0]!r}"
+        if spec["kind"] == "flow_collapse":
+            if not any(T > 0 for T in temps):
+                raise ConfigError(f"config key {where}: a collapse needs temperatures > 0, the scene has {temps}")
+            if spec.get("sigma_c", "fit") == "fit" and 0 not in temps:
+                raise ConfigError(f"config key {where}: sigma_c = 'fit' needs T = 0 in the scene's temperatures")
+        if spec["kind"] == "trajectory":
+            if scene["model"] != "pt" or temps != [0] or scene["params"]["a"] != 0:
+                raise ConfigError(
+                    f"config key {where}: a trajectory figure draws a pt scene with temperatures [0], a = 0"
+                )
+
+
+@dataclass(frozen=True)
+class Point:
+    """One simulation job: a scene at one temperature and one driving value."""
+
+    scene: str
+    model: str
+    T: float
+    drive: str  # name of the driving variable ("gdot")
+    value: float
+
+    @property
+    def T_str(self) -> str:
+        return fmt(self.T)
+
+    @property
+    def value_str(self) -> str:
+        return fmt(self.value)
+
+    @property
+    def stem(self) -> str:
+        return f"{self.scene}/T={self.T_str}/{self.drive}={self.value_str}"
+
+
+def scene_points(config: dict, scene: str) -> list[Point]:
+    spec = config["scenes"][scene]
+    model = MODELS[spec["model"]]
+    return [
+        Point(scene, spec["model"], float(T), model.DRIVE, v)
+        for T in spec["temperatures"]
+        for v in grid_values(spec[model.DRIVE])
+    ]
+
+
+def find_point(config: dict, scene: str, T_str: str, value_str: str) -> Point:
+    """The point whose formatted temperature and driving value are the given wildcards."""
+    for p in scene_points(config, scene):
+        if p.T_str == T_str and p.value_str == value_str:
+            return p
+    raise ConfigError(f"scene {scene!r} has no point T={T_str}, value={value_str}")
+
+
+def point_arguments(config: dict, p: Point, with_accuracy: bool = True) -> list[str]:
+    """The ``key=value`` arguments of ``yielding simulate`` for one point (exact values, repr)."""
+    spec = config["scenes"][p.scene]
+    accuracy = spec["accuracy"] if with_accuracy else {}
+    args = {**spec["params"], **accuracy, "T": p.T, p.drive: p.value, "seed": spec["seed"]}
+    return [f"{k}={v!r}" if isinstance(v, float) else f"{k}={v}" for k, v in args.items()]

@@ -1,0 +1,205 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: yielding pipeline configuration
+description: >
+  Scenes (a model, its parameters, temperatures, a driving grid, an accuracy target and a
+  seed) and figures (which scenes they draw and with which exponents). Units: mu = 1
+  (stress), tau = 1 (time), k_B = 1.
+type: object
+additionalProperties: false
+required: [scenes, figures]
+properties:
+  results:
+    type: string
+    default: results
+    description: folder (relative to the working directory) that receives every output
+  scenes:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/scene"}
+  figures:
+    type: object
+    propertyNames: {pattern: "^fig[0-9]{2}_[A-Za-z0-9_]+$"}
+    additionalProperties: {$ref: "#/$defs/figure"}
+
+$defs:
+  grid:
+    description: >
+      Driving values: an explicit list, or {logspace: [first_exponent, last_exponent, count]}
+      for count values evenly spaced in log10.
+    oneOf:
+      - type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+      - type: object
+        additionalProperties: false
+        required: [logspace]
+        properties:
+          logspace:
+            type: array
+            prefixItems:
+              - {type: number}
+              - {type: number}
+              - {type: integer, minimum: 1}
+            minItems: 3
+            maxItems: 3
+
+  accuracy:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      rel_err:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.01
+        description: target relative standard error of the steady-state mean
+      t_max:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0e+6
+        description: cap on simulated time (transient included); the run stops there if the target is not met
+      min_eff:
+        type: integer
+        minimum: 10
+        default: 50
+        description: fewest effective (independent) samples before the target may be declared met
+
+  pt_params:
+    description: Prandtl-Tomlinson particle (SPEC 1c)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      potential:
+        enum: [cuspy, smooth, omega]
+        default: cuspy
+        description: "-V'(x): cuspy floor(x) - x, smooth sin(2 pi x), omega [1 - cos(2 pi x)]^(omega/2) / c_omega - 1"
+      omega:
+        type: number
+        minimum: 1
+        maximum: 10
+        default: 1.5
+        description: exponent of the generic potential near its yield point (used by potential=omega only)
+      k0:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.5
+        description: spring constant between particle and driver
+      a:
+        type: number
+        minimum: 0
+        default: 1.0
+        description: amplitude of the heavy-tailed mechanical noise (0 switches it off)
+      b:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: driver velocity per unit strain rate
+      H:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.6666666666666666
+        description: Hurst exponent of the mechanical noise
+      eps:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+        default: 1.0e-9
+        description: cut-off of the heavy tail, |eta_H| <= 1/eps - 1
+      dt:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        default: 0.01
+        description: Euler-Maruyama time step
+
+  scene:
+    type: object
+    additionalProperties: false
+    required: [model, temperatures, seed]
+    properties:
+      model:
+        enum: [pt]
+        description: which model the scene runs
+      params:
+        type: object
+        default: {}
+      temperatures:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0}
+        description: temperatures of the scene; T = 0 takes the athermal path
+      gdot:
+        $ref: "#/$defs/grid"
+        description: imposed strain rates (strain-controlled models)
+      accuracy: {$ref: "#/$defs/accuracy", default: {}}
+      seed:
+        type: integer
+        minimum: 0
+        description: entropy of the scene; each point's stream is derived from it, T and the driving value
+      fit_T0:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: which T = 0 points the fit gdot = A (sigma - sigma_c)^beta uses
+        properties:
+          gdot_min: {type: number, minimum: 0, default: 0.0}
+          gdot_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300}
+    allOf:
+      - if: {properties: {model: {const: pt}}}
+        then:
+          required: [gdot]
+          properties:
+            params: {$ref: "#/$defs/pt_params"}
+
+  figure:
+    type: object
+    required: [kind, scenes]
+    properties:
+      kind:
+        enum: [flow_collapse, trajectory]
+        description: >
+          flow_collapse: flow curves and the thermal-rounding collapse of one scene;
+          trajectory: x(t) and w(t) of a Prandtl-Tomlinson scene at T = 0, a = 0
+      scenes:
+        type: array
+        minItems: 1
+        items: {type: string}
+      caption: {type: string}
+    allOf:
+      - if: {properties: {kind: {const: flow_collapse}}}
+        then:
+          additionalProperties: false
+          required: [psi, inv_alpha]
+          properties:
+            kind: {}
+            caption: {}
+            scenes: {maxItems: 1}
+            psi: {type: number, exclusiveMinimum: 0, description: exponent of T in gdot / T^psi}
+            inv_alpha: {type: number, exclusiveMinimum: 0, description: exponent of T in (sigma - sigma_c) / T^(1/alpha)}
+            sigma_c:
+              oneOf:
+                - {const: fit}
+                - {type: number}
+              default: fit
+              description: critical stress of the collapse; 'fit' takes it from the scene's T = 0 fit
+      - if: {properties: {kind: {const: trajectory}}}
+        then:
+          additionalProperties: false
+          properties:
+            kind: {}
+            caption: {}
+            scenes: {maxItems: 1}
+            strain:
+              type: number
+              exclusiveMinimum: 0
+              default: 3.0
+              description: driver displacement b * gdot * t shown
+            samples:
+              type: integer
+              minimum: 10
+              default: 2000
+              description: points recorded along each trajectory

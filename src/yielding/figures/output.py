@@ -1,0 +1,34 @@
+"""Writing a figure: PDF, PNG and the Parquet of the plotted numbers, each whole or not at all."""
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from ..io import write_parquet  # noqa: E402
+
+
+def save(fig, numbers: pd.DataFrame, pdf) -> None:
+    """Write ``pdf``, the PNG beside it and the Parquet of the plotted ``numbers``."""
+    pdf = Path(pdf)
+    pdf.parent.mkdir(parents=True, exist_ok=True)
+    for suffix in (".pdf", ".png"):
+        final = pdf.with_suffix(suffix)
+        tmp = final.with_name(f".{final.stem}.tmp{suffix}")
+        fig.savefig(tmp, dpi=150)
+        tmp.replace(final)
+    plt.close(fig)
+    write_parquet(numbers, pdf.with_suffix(".parquet"))
+
+
+def temperature_colors(temperatures):
+    """One colour per T > 0 (viridis, cold to hot); T = 0 is black."""
+    hot = sorted(T for T in set(temperatures) if T > 0)
+    cmap = plt.get_cmap("viridis")
+    colors = {T: cmap(i / max(1, len(hot) - 1) * 0.9) for i, T in enumerate(hot)}
+    colors[0.0] = "black"
+    return colors

@@ -1,0 +1,42 @@
+"""Result files: atomic Parquet writes, and the provenance every result carries."""
+
+import datetime
+import os
+import platform
+import sys
+from pathlib import Path
+
+import numba
+import numpy as np
+import pandas as pd
+
+from . import __version__
+
+
+def provenance() -> dict:
+    """Versions and origin of a result."""
+    return {
+        "yielding_version": __version__,
+        "python": sys.version.split()[0],
+        "numpy": np.__version__,
+        "numba": numba.__version__,
+        "host": platform.node(),
+        "created_utc": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+    }
+
+
+def write_parquet(df: pd.DataFrame, path) -> Path:
+    """Write ``df`` to ``path`` atomically: a reader sees the old file, the whole new one, or none."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        df.to_parquet(tmp, index=False)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+def read_parquets(paths) -> pd.DataFrame:
+    return pd.concat([pd.read_parquet(p) for p in paths], ignore_index=True)

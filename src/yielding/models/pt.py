@@ -1,0 +1,314 @@
+"""Prandtl-Tomlinson particle with heavy-tailed mechanical noise and thermal noise (SPEC 1c).
+
+    dx/dt = -V'(x) + k0 (w - x) + sqrt(T) eta_0,    <eta_0(t) eta_0(t')> = 2 delta(t - t')
+    dw    = b gdot dt + a (gdot dt)^H eta_H,          eta_H = S (1/(R^H + eps) - 1)
+    sigma = k0 <w - x>                                (time average in steady state)
+
+One Euler-Maruyama step of length dt:
+
+    x <- x + dt [-V'(x) + k0 (w - x)] + sqrt(2 T dt) N(0, 1)
+    w <- w + b gdot dt + a (gdot dt)^H eta_H
+
+The paper writes the mechanical noise as a rate, dw/dt = b gdot + a gdot^H eta_H; taken
+literally its effect over a given strain would depend on dt. Written as an increment over
+the strain gdot dt, n steps add up to a (n gdot dt)^H times a variable of the same law (a
+stable law of index 1/H in the tail), so the noise felt over a strain interval does not
+depend on dt.
+
+Potentials have period 1 (``c_omega`` makes the generic one zero-mean over a period):
+
+    cuspy   -V'(x) = floor(x) - x          (integer part, SPEC 1c)
+    smooth  -V'(x) = sin(2 pi x)
+    omega   -V'(x) = [1 - cos(2 pi x)]^(omega/2) / c_omega - 1
+                   = A_omega |sin(pi x)|^omega - 1,   A_omega = 2^(omega/2) / c_omega
+
+Stress estimator. Summing the x update over a run of length t gives, exactly,
+
+    k0 <w - x> = b gdot + <V'(x)> + (W_t - B_t - [d(t) - d(0)]) / t
+
+with W_t the driver's noise displacement and B_t the thermal one, both of zero mean. The
+two estimators have the same expectation, but W_t / t is heavy-tailed and decays only as
+t^(H - 1) = t^(-1/3), while V'(x) is bounded. The steady state therefore uses
+sigma = b gdot + <V'(x)> (the analogue of the 2D models' gdot = mean(-V') + sigma); the
+kernel also returns k0 <w - x>, and a test checks the identity step by step.
+
+The state is kept as x = n + u with an integer period count n and u in [0, 1), and the
+spring extension d = w - x, so no precision is lost however far the particle travels.
+"""
+
+import functools
+import math
+
+import numpy as np
+from numba import njit
+
+from ..noise import fill_eta_h
+
+POTENTIALS = ("cuspy", "smooth", "omega")
+CUSPY, SMOOTH, OMEGA = range(3)
+DRIVE = "gdot"
+OBSERVABLE = "sigma"
+CHUNK_STEPS = 32768  # steps per kernel call when mechanical noise is drawn in bulk
+
+
+def omega_prefactor(omega: float) -> float:
+    """``A_omega = sqrt(pi) Gamma(omega/2 + 1) / Gamma(omega/2 + 1/2)``, so that
+    ``A_omega <|sin(pi x)|^omega> = 1`` over a period."""
+    return math.exp(0.5 * math.log(math.pi) + math.lgamma(omega / 2 + 1) - math.lgamma(omega / 2 + 0.5))
+
+
+def minus_dV(x, potential: str, omega: float = 1.5):
+    """The force ``-V'(x)`` of the named potential (NumPy, for analysis and plots)."""
+    x = np.asarray(x, dtype=float)
+    u = x - np.floor(x)
+    if potential == "cuspy":
+        return -u
+    if potential == "smooth":
+        return np.sin(2 * np.pi * u)
+    return omega_prefactor(omega) * np.abs(np.sin(np.pi * u)) ** omega - 1.0
+
+
+def potential_energy(x, potential: str, omega: float = 1.5):
+    """``V(x)`` with ``V(0) = 0``: cuspy ``(u^2 + floor(x))/2`` with ``u = x - floor(x)``,
+    smooth ``(cos(2 pi x) - 1)/(2 pi)``, omega by quadrature of ``-V'`` over one period."""
+    x = np.asarray(x, dtype=float)
+    n = np.floor(x)
+    u = x - n
+    if potential == "cuspy":
+        return 0.5 * (u * u + n)
+    if potential == "smooth":
+        return (np.cos(2 * np.pi * x) - 1.0) / (2 * np.pi)
+    grid = np.linspace(0.0, 1.0, 20001)
+    f = minus_dV(grid, potential, omega)
+    V = -np.concatenate(([0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(grid))))
+    return np.interp(u, grid, V)
+
+
+def curvature_bounds(potential: str, omega: float = 1.5) -> tuple[float, float]:
+    """``(max -V'', max |V''|)`` over the smooth parts of the potential.
+
+    A finite sigma_c needs ``k0 < max -V''``; the explicit step is stable for
+    ``dt < 2 / (k0 + max |V''|)``. A cusp where -V' jumps up makes ``max -V''`` infinite.
+    """
+    if potential == "cuspy":
+        return math.inf, 1.0
+    if potential == "smooth":
+        return 2 * math.pi, 2 * math.pi
+    u = np.linspace(0.0, 1.0, 200001)[1:-1]
+    # d/du of A |sin(pi u)|^omega - 1
+    fp = omega_prefactor(omega) * omega * np.pi * np.sin(np.pi * u) ** (omega - 1) * np.cos(np.pi * u)
+    return float(fp.max()), float(np.abs(fp).max())
+
+
+@njit(cache=True, inline="always")
+def _force(u, potential, omega, a_omega):
+    if potential == CUSPY:
+        return -u
+    if potential == SMOOTH:
+        return math.sin(2.0 * math.pi * u)
+    return a_omega * math.sin(math.pi * u) ** omega - 1.0
+
+
+@functools.cache
+def _kernel(potential: int):
+    """The compiled stepper for one potential (a compile-time constant of the closure)."""
+
+    @njit(cache=True)
+    def run(state, period, rng, eta, p, steps_per_block, out_sigma, out_spring, out_u, out_n, out_d):
+        """Advance ``out_sigma.size`` blocks of ``steps_per_block`` Euler-Maruyama steps.
+
+        Per block: ``out_sigma`` the mean of ``b gdot + V'(x)`` and ``out_spring`` the mean
+        of ``k0 (w - x)``, both at the start of each step, and the state at its end. Step k
+        takes its mechanical noise from ``eta[k]`` and its thermal N(0, 1) from ``rng``.
+        Passing ``rng=None`` (T = 0) or ``eta=None`` (a = 0) compiles a variant without
+        that effect: it draws nothing for it and has no branch for it. Returns the index of
+        the first block that ended with a non-finite state, or -1.
+        """
+        dt, k0, drift, mech_amp, therm_amp, omega, a_omega = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
+        u = state[0]
+        d = state[1]
+        n = period[0]
+        k = 0
+        for blk in range(out_sigma.size):
+            acc_f = 0.0
+            acc_d = 0.0
+            for _ in range(steps_per_block):
+                f = _force(u, potential, omega, a_omega)
+                acc_f += f
+                acc_d += d
+                dx = dt * (f + k0 * d)
+                if rng is not None:
+                    dx += therm_amp * rng.standard_normal()
+                dw = drift
+                if eta is not None:
+                    dw += mech_amp * eta[k]
+                    k += 1
+                d += dw - dx
+                u += dx
+                if u >= 1.0 or u < 0.0:
+                    shift = np.floor(u)
+                    u -= shift
+                    n += np.int64(shift)
+                    if u >= 1.0:  # u was a tiny negative number and u - floor(u) rounded to 1
+                        u -= 1.0
+                        n += 1
+            out_sigma[blk] = drift / dt - acc_f / steps_per_block
+            out_spring[blk] = k0 * acc_d / steps_per_block
+            out_u[blk] = u
+            out_n[blk] = n
+            out_d[blk] = d
+            if not (math.isfinite(u) and math.isfinite(d)):
+                return blk
+        state[0] = u
+        state[1] = d
+        period[0] = n
+        return -1
+
+    return run
+
+
+class NonFiniteState(FloatingPointError):
+    """A step produced a non-finite value; the run must stop and write nothing."""
+
+
+class PTSystem:
+    """One particle at fixed temperature ``T`` and strain rate ``gdot``, starting at x = w = 0."""
+
+    drive = DRIVE
+    observable = OBSERVABLE
+
+    def __init__(self, params: dict, T: float, gdot: float, rng: np.random.Generator):
+        self.params = dict(params)
+        self.T = float(T)
+        self.gdot = float(gdot)
+        self.rng = rng
+        dt, k0, a, b, H = (float(params[k]) for k in ("dt", "k0", "a", "b", "H"))
+        omega = float(params["omega"])
+        self.dt = dt
+        self._p = np.array(
+            [
+                dt,
+                k0,
+                b * gdot * dt,
+                a * (gdot * dt) ** H,
+                math.sqrt(2.0 * self.T * dt),
+                omega,
+                omega_prefactor(omega),
+            ]
+        )
+        self.H = H
+        self.eps = float(params["eps"])
+        self.thermal = self.T > 0.0
+        self.mechanical = a > 0.0 and gdot > 0.0
+        self._kernel = _kernel(POTENTIALS.index(params["potential"]))
+        self._state = np.zeros(2)  # u, d
+        self._period = np.zeros(1, dtype=np.int64)  # n
+        self.steps = 0
+        self.sample_steps = max(1, round(1.0 / dt))
+
+    @property
+    def time(self) -> float:
+        return self.steps * self.dt
+
+    def run(self, n_blocks: int, steps_per_block: int) -> dict:
+        """Advance ``n_blocks * steps_per_block`` steps; per block, the means of both stress
+        estimators and the state at its end (``x = n + u``, ``w = x + d``)."""
+        out = {
+            "sigma": np.empty(n_blocks),
+            "spring": np.empty(n_blocks),
+            "u": np.empty(n_blocks),
+            "n": np.empty(n_blocks, dtype=np.int64),
+            "d": np.empty(n_blocks),
+        }
+        if n_blocks == 0:
+            return out
+        per_call = min(max(1, CHUNK_STEPS // steps_per_block), n_blocks) if self.mechanical else n_blocks
+        if self.mechanical:
+            eta = np.empty(per_call * steps_per_block)
+            work = np.empty_like(eta)
+        for first in range(0, n_blocks, per_call):
+            last = min(first + per_call, n_blocks)
+            if self.mechanical:
+                size = (last - first) * steps_per_block
+                fill_eta_h(self.rng, eta[:size], self.H, self.eps, work[:size])
+            bad = self._kernel(
+                self._state,
+                self._period,
+                self.rng if self.thermal else None,
+                eta[:size] if self.mechanical else None,
+                self._p,
+                steps_per_block,
+                *(out[key][first:last] for key in ("sigma", "spring", "u", "n", "d")),
+            )
+            if bad >= 0:
+                step = self.steps + (first + bad + 1) * steps_per_block
+                raise NonFiniteState(
+                    f"pt: non-finite state (u={out['u'][first + bad]}, d={out['d'][first + bad]}) by step {step} "
+                    f"(t = {step * self.dt:g}) at T={self.T:g}, gdot={self.gdot:g}, params={self.params}"
+                )
+        self.steps += n_blocks * steps_per_block
+        return out
+
+    def advance(self, n_samples: int) -> np.ndarray:
+        """``n_samples`` consecutive means of ``b gdot + V'(x)``, each over ``sample_steps`` steps."""
+        return self.run(n_samples, self.sample_steps)["sigma"]
+
+    def get_state(self) -> dict:
+        return {
+            "u": float(self._state[0]),
+            "d": float(self._state[1]),
+            "n": int(self._period[0]),
+            "steps": self.steps,
+            "rng": self.rng.bit_generator.state,
+        }
+
+    def set_state(self, state: dict) -> None:
+        self._state[:] = (state["u"], state["d"])
+        self._period[0] = state["n"]
+        self.steps = int(state["steps"])
+        self.rng.bit_generator.state = state["rng"]
+
+
+def make_system(params: dict, T: float, drive: float, rng: np.random.Generator) -> PTSystem:
+    return PTSystem(params, T, drive, rng)
+
+
+def check_params(params: dict) -> list[tuple[str, object, str]]:
+    """Physical constraints the schema cannot state: ``(key, value, why)`` for each one broken."""
+    problems = []
+    max_neg, max_abs = curvature_bounds(params["potential"], params["omega"])
+    if not params["k0"] < max_neg:
+        problems.append(
+            (
+                "k0",
+                params["k0"],
+                f"must be < max(-V'') = {max_neg:.6g} for {params['potential']}, or no sigma_c > 0 exists",
+            )
+        )
+    dt_max = 2.0 / (params["k0"] + max_abs)
+    if not params["dt"] < dt_max:
+        problems.append(
+            ("dt", params["dt"], f"must be < 2/(k0 + max|V''|) = {dt_max:.6g}, the explicit step's stability limit")
+        )
+    return problems
+
+
+def trajectory(
+    params: dict, gdot: float, strain: float, samples: int, rng: np.random.Generator, T: float = 0.0
+) -> dict:
+    """About ``samples`` snapshots of x(t), w(t) while the driver advances by ``strain = b gdot t``.
+
+    Recording starts after a warm-up of ``ceil(1/k0) + 2`` units of strain (past the first
+    ramp from x = w = 0), with both positions shifted by the whole periods travelled so far.
+    """
+    system = PTSystem(params, T, gdot, rng)
+    per_strain = 1.0 / (params["b"] * gdot * system.dt)  # steps per unit of driver advance
+    system.run(1, max(1, round((math.ceil(1.0 / params["k0"]) + 2) * per_strain)))
+    n0 = int(system._period[0])
+    total = max(1, round(strain * per_strain))
+    steps_per_block = max(1, total // samples)
+    n_blocks = total // steps_per_block
+    out = system.run(n_blocks, steps_per_block)
+    t = system.dt * steps_per_block * np.arange(1, n_blocks + 1)
+    x = (out["n"] - n0) + out["u"]
+    return {"t": t, "strain": params["b"] * gdot * t, "x": x, "w": x + out["d"], "sigma": params["k0"] * out["d"]}

@@ -1,0 +1,50 @@
+"""Random streams and noise samplers shared by the models.
+
+Every point of a scene draws from its own PCG64 stream, derived from the scene's seed and
+the point's formatted temperature and driving value, so adding a point to a scene changes
+no other point. Kernels take the ``numpy.random.Generator`` itself: Numba draws NumPy's
+exact stream in compiled code and advances the generator's state in place, so
+``rng.bit_generator.state`` is a complete checkpoint of the noise.
+"""
+
+import zlib
+
+import numpy as np
+
+
+def point_rng(seed: int, *keys: str) -> np.random.Generator:
+    """The generator of one point: PCG64 seeded by SeedSequence(seed, spawn_key=crc32(keys))."""
+    spawn_key = tuple(zlib.crc32(key.encode()) for key in keys)
+    return np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=spawn_key)))
+
+
+def fill_eta_h(rng: np.random.Generator, out: np.ndarray, H: float, eps: float, work: np.ndarray) -> None:
+    """Fill ``out`` with draws of ``eta_H = S (1/(R^H + eps) - 1)`` (``work``: scratch, same size).
+
+    One uniform ``v`` per draw: ``r = 2 v - 1``, ``S = +1`` if ``r >= 0`` else ``-1``, and
+    ``R = |r|`` is uniform on [0, 1] and independent of ``S``. Vectorised NumPy (SIMD
+    ``power``), which costs a third of a scalar ``pow`` per step inside a serial loop.
+    """
+    rng.random(out=out)
+    np.multiply(out, 2.0, out=out)
+    np.subtract(out, 1.0, out=out)
+    np.abs(out, out=work)
+    np.power(work, H, out=work)
+    np.add(work, eps, out=work)
+    np.reciprocal(work, out=work)
+    np.subtract(work, 1.0, out=work)
+    np.copysign(1.0, out, out=out)
+    np.multiply(out, work, out=out)
+
+
+def sample_eta_h(rng: np.random.Generator, n: int, H: float, eps: float) -> np.ndarray:
+    """``n`` draws of ``eta_H`` by the models' own sampler."""
+    out = np.empty(n)
+    fill_eta_h(rng, out, H, eps, np.empty(n))
+    return out
+
+
+def eta_h_survival(y, H: float, eps: float):
+    """Exact ``P(|eta_H| > y) = (1/(1 + y) - eps)^(1/H)`` of :func:`eta_h`, for ``y > eps``."""
+    y = np.asarray(y, dtype=float)
+    return np.clip(1.0 / (1.0 + y) - eps, 0.0, 1.0) ** (1.0 / H)

@@ -1,0 +1,57 @@
+"""One simulation point, from parameters to a result record with its provenance."""
+
+import logging
+import time
+
+from .config import fmt
+from .io import provenance
+from .models import MODELS
+from .noise import point_rng
+from .steady import Accuracy, run_to_steady_state
+
+log = logging.getLogger(__name__)
+
+
+def simulate_point(model: str, params: dict, T: float, drive: float, seed: int, accuracy: Accuracy) -> dict:
+    """Run one (T, driving value) point of ``model`` to its steady state; one result row.
+
+    The point's random stream is ``point_rng(seed, fmt(T), fmt(drive))``, so the same
+    arguments give the same result bit for bit, from the workflow or from the command line.
+    """
+    mod = MODELS[model]
+    keys = (fmt(T), fmt(drive))
+    system = mod.make_system(params, T, drive, point_rng(seed, *keys))
+    log.info("%s: T=%s %s=%s params=%s accuracy=%s", model, keys[0], mod.DRIVE, keys[1], params, accuracy)
+    wall, cpu = time.perf_counter(), time.process_time()
+    result = run_to_steady_state(system, accuracy)
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    obs = mod.OBSERVABLE
+    row = {
+        "model": model,
+        "T": float(T),
+        mod.DRIVE: float(drive),
+        obs: result.mean,
+        f"{obs}_err": result.stderr,
+        "observable": obs,
+        **{k: v for k, v in result.as_dict().items() if k not in ("mean", "stderr")},
+        "target_rel_err": accuracy.rel_err,
+        "t_max": accuracy.t_max,
+        "min_eff": accuracy.min_eff,
+        "seed": seed,
+        "rng_keys": "/".join(keys),
+        "wall_s": wall,
+        "cpu_s": cpu,
+        **params,
+        **provenance(),
+    }
+    log.info(
+        "done: %s = %.6g +- %.2g (%s after t=%.4g, %d steps, %.1f s)",
+        obs,
+        result.mean,
+        result.stderr,
+        result.stop_reason,
+        result.t_sim,
+        result.steps,
+        wall,
+    )
+    return row

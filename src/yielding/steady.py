@@ -1,0 +1,213 @@
+"""Steady-state means with honest error bars, shared by every model.
+
+A model's system yields a stream of samples (means of its observable over ``sample_steps``
+steps each). This module
+
+1. keeps the stream in bounded memory as equal-width block means (:class:`BlockSeries`:
+   when full, neighbouring blocks merge pairwise, which preserves the mean and the
+   autocorrelation structure at a coarser resolution);
+2. removes the initial transient with MSER (White 1997): truncate the first ``d`` blocks,
+   where ``d <= n/2`` minimises ``sum_{i>=d} (y_i - ybar_d)^2 / (n - d)^2``; a minimum at
+   the edge of that range means the run is not stationary yet;
+3. estimates the integrated autocorrelation time ``tau = 1 + 2 sum_{t=1}^{M} rho(t)``
+   with Sokal's automatic window (the smallest ``M >= c tau(M)``, c = 5), and the standard
+   error ``sqrt(var * tau / m)`` of the mean of the ``m`` kept blocks, with
+   ``n_eff = m / tau`` effective samples;
+4. runs the system in growing chunks until ``stderr <= rel_err * |mean|`` with at least
+   ``min_eff`` effective samples and a settled transient, or until ``t_max`` (recorded in
+   ``stop_reason``).
+"""
+
+import logging
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+
+SOKAL_C = 5.0
+
+
+@dataclass(frozen=True)
+class Accuracy:
+    rel_err: float = 0.01
+    t_max: float = 1.0e6
+    min_eff: int = 50
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """Mean of a block series after transient removal, in units of blocks."""
+
+    mean: float
+    stderr: float
+    n_eff: float
+    tau: float  # integrated autocorrelation time, in blocks
+    truncated: int  # blocks discarded as transient
+    n: int  # blocks in the series
+    settled: bool  # MSER found the transient's end inside the first half
+
+    @property
+    def rel_err(self) -> float:
+        return self.stderr / abs(self.mean) if self.mean != 0.0 else (0.0 if self.stderr == 0.0 else np.inf)
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """A steady-state mean and how it was obtained (times in model time units)."""
+
+    mean: float
+    stderr: float
+    rel_err: float
+    n_eff: float
+    tau_int: float
+    t_transient: float
+    t_sim: float
+    steps: int
+    stop_reason: str  # "rel_err" (target met) or "t_max" (time cap)
+    settled: bool
+    n_blocks: int
+    block_time: float
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+class BlockSeries:
+    """Equal-width block means of a sample stream, at most ``capacity`` of them."""
+
+    def __init__(self, capacity: int = 1 << 14):
+        if capacity < 4 or capacity % 2:
+            raise ValueError(f"capacity must be even and >= 4, got {capacity}")
+        self._values = np.empty(capacity)
+        self.n = 0
+        self.width = 1  # samples per block
+        self._pending = np.empty(0)  # samples of the block being filled
+
+    @property
+    def values(self) -> np.ndarray:
+        return self._values[: self.n]
+
+    def extend(self, samples: np.ndarray) -> None:
+        samples = np.concatenate((self._pending, np.asarray(samples, dtype=float)))
+        while True:
+            full = len(samples) // self.width
+            room = len(self._values) - self.n
+            take = min(full, room)
+            if take:
+                blocks = samples[: take * self.width].reshape(take, self.width).mean(axis=1)
+                self._values[self.n : self.n + take] = blocks
+                self.n += take
+                samples = samples[take * self.width :]
+            if len(samples) < self.width:
+                self._pending = samples
+                return
+            self._coarsen()
+
+    def _coarsen(self) -> None:
+        """Merge neighbouring blocks pairwise; the width doubles."""
+        half = self.n // 2
+        self._values[:half] = 0.5 * (self._values[0 : 2 * half : 2] + self._values[1 : 2 * half : 2])
+        self.n = half
+        self.width *= 2
+
+
+def mser_truncation(y: np.ndarray) -> tuple[int, bool]:
+    """MSER: the ``d`` in [0, n//2] minimising ``sum_{i>=d} (y_i - ybar_d)^2 / (n - d)^2``,
+    and whether the minimum lies inside the range (the transient has ended)."""
+    n = len(y)
+    z = y - y.mean()  # centred, so the running sums do not cancel catastrophically
+    s1 = np.cumsum(z[::-1])[::-1]
+    s2 = np.cumsum((z * z)[::-1])[::-1]
+    m = np.arange(n, 0, -1, dtype=float)
+    dmax = n // 2
+    ss = np.maximum(s2[: dmax + 1] - s1[: dmax + 1] ** 2 / m[: dmax + 1], 0.0)
+    crit = ss / m[: dmax + 1] ** 2
+    d = int(np.argmin(crit))
+    return d, d < dmax
+
+
+def integrated_autocorrelation_time(y: np.ndarray, c: float = SOKAL_C) -> float:
+    """``tau = 1 + 2 sum_{t=1}^{M} rho(t)`` with Sokal's window, the smallest ``M >= c tau(M)``;
+    at least 1 (anticorrelation is not credited)."""
+    n = len(y)
+    z = y - y.mean()
+    var = float(z @ z) / n
+    if n < 2 or var == 0.0:
+        return 1.0
+    size = 1 << int(np.ceil(np.log2(2 * n)))
+    f = np.fft.rfft(z, size)
+    acf = np.fft.irfft(f * np.conj(f), size)[:n] / (n * var)
+    taus = 2.0 * np.cumsum(acf) - 1.0  # tau(M) = 1 + 2 sum_{t=1}^{M} rho(t)
+    window = np.arange(n) >= c * taus
+    M = int(np.argmax(window)) if window.any() else n - 1
+    return max(float(taus[M]), 1.0)
+
+
+def estimate(y: np.ndarray) -> Estimate:
+    """Transient removal, mean and autocorrelation-aware standard error of a block series."""
+    y = np.asarray(y, dtype=float)
+    d, settled = mser_truncation(y)
+    kept = y[d:]
+    m = len(kept)
+    tau = integrated_autocorrelation_time(kept)
+    var = float(np.var(kept))
+    stderr = float(np.sqrt(var * tau / m))
+    return Estimate(float(kept.mean()), stderr, m / tau, tau, d, len(y), settled)
+
+
+def converged(est: Estimate, acc: Accuracy) -> bool:
+    return est.settled and est.n_eff >= acc.min_eff and est.rel_err <= acc.rel_err
+
+
+def run_to_steady_state(
+    system, acc: Accuracy, *, first_chunk: int = 512, max_chunk: int = 1 << 18, report_every: float = 10.0
+) -> SteadyState:
+    """Run ``system`` until its steady-state mean meets ``acc`` or simulated time reaches ``acc.t_max``.
+
+    ``system`` has ``dt``, ``sample_steps``, ``steps``, ``time`` and ``advance(n)``, which
+    returns the means of ``n`` consecutive samples. Chunks grow as a quarter of the run so
+    far, so the run overshoots the point where the target is met by at most a quarter.
+    """
+    series = BlockSeries()
+    sample_time = system.sample_steps * system.dt
+    max_samples = max(1, int(np.floor(acc.t_max / sample_time)))
+    done = 0
+    last_report = time.monotonic()
+    while True:
+        chunk = int(min(max(first_chunk, done // 4), max_chunk, max_samples - done))
+        series.extend(system.advance(chunk))
+        done += chunk
+        est = estimate(series.values)
+        reason = "rel_err" if converged(est, acc) else ("t_max" if done >= max_samples else None)
+        now = time.monotonic()
+        if reason or now - last_report >= report_every:
+            last_report = now
+            log.info(
+                "t=%.4g steps=%d mean=%.6g rel_err=%.3g n_eff=%.1f transient=%d/%d blocks%s",
+                system.time,
+                system.steps,
+                est.mean,
+                est.rel_err,
+                est.n_eff,
+                est.truncated,
+                est.n,
+                f" -> stop ({reason})" if reason else "",
+            )
+        if reason:
+            block_time = series.width * sample_time
+            return SteadyState(
+                mean=est.mean,
+                stderr=est.stderr,
+                rel_err=est.rel_err,
+                n_eff=est.n_eff,
+                tau_int=est.tau * block_time,
+                t_transient=est.truncated * block_time,
+                t_sim=system.time,
+                steps=system.steps,
+                stop_reason=reason,
+                settled=est.settled,
+                n_blocks=est.n,
+                block_time=block_time,
+            )

@@ -1,0 +1,103 @@
+"""The steady-state module: bounded memory, transient removal, honest error bars, stopping."""
+
+import numpy as np
+import pytest
+
+from yielding.steady import (
+    Accuracy,
+    BlockSeries,
+    estimate,
+    integrated_autocorrelation_time,
+    mser_truncation,
+    run_to_steady_state,
+)
+
+
+class AR1:
+    """x_{k+1} = mu + phi (x_k - mu) + noise, started ``offset`` away from mu (a transient).
+
+    Each sample is one step (dt = 1); tau_int = (1 + phi) / (1 - phi) exactly.
+    """
+
+    dt = 1.0
+    sample_steps = 1
+
+    def __init__(self, seed, mu=1.0, phi=0.9, noise=0.05, offset=2.0):
+        self.rng = np.random.default_rng(seed)
+        self.mu, self.phi, self.noise = mu, phi, noise
+        self.x = mu + offset
+        self.steps = 0
+
+    @property
+    def time(self):
+        return float(self.steps)
+
+    def advance(self, n):
+        out = np.empty(n)
+        e = self.rng.normal(0.0, self.noise, n)
+        for i in range(n):
+            self.x = self.mu + self.phi * (self.x - self.mu) + e[i]
+            out[i] = self.x
+        self.steps += n
+        return out
+
+
+def test_block_series_keeps_mean_in_bounded_memory():
+    rng = np.random.default_rng(0)
+    data = rng.random(3 * 4096)
+    series = BlockSeries(capacity=64)
+    for chunk in np.split(data, 48):
+        series.extend(chunk)
+    assert series.n <= 64
+    assert series.width * series.n + len(series._pending) == len(data)
+    assert series.values.mean() == pytest.approx(data[: series.width * series.n].mean(), rel=1e-12)
+
+
+def test_block_series_rejects_odd_capacity():
+    with pytest.raises(ValueError, match="capacity"):
+        BlockSeries(capacity=7)
+
+
+@pytest.mark.parametrize("phi", [0.0, 0.5, 0.9])
+def test_integrated_autocorrelation_time_of_ar1(phi):
+    rng = np.random.default_rng(1)
+    x = np.empty(200_000)
+    x[0] = 0.0
+    e = rng.normal(size=len(x))
+    for i in range(1, len(x)):
+        x[i] = phi * x[i - 1] + e[i]
+    assert integrated_autocorrelation_time(x) == pytest.approx((1 + phi) / (1 - phi), rel=0.1)
+
+
+def test_mser_cuts_the_transient():
+    rng = np.random.default_rng(2)
+    t = np.arange(4000)
+    y = 1.0 + 5.0 * np.exp(-t / 100.0) + 0.1 * rng.normal(size=len(t))
+    d, settled = mser_truncation(y)
+    assert settled
+    assert 300 < d < 1200  # where 5 exp(-t/100) sinks below the noise
+    assert estimate(y).mean == pytest.approx(1.0, abs=0.01)
+
+
+def test_mser_reports_an_unsettled_ramp():
+    d, settled = mser_truncation(np.linspace(0.0, 1.0, 1000))
+    assert not settled
+
+
+def test_error_bars_cover_the_truth():
+    """Over independent runs, |mean - mu| < 2 stderr in about 95 % of them (at least 85 %)."""
+    acc = Accuracy(rel_err=2e-3, t_max=1e6, min_eff=50)
+    hits = []
+    for seed in range(60):
+        res = run_to_steady_state(AR1(seed), acc)
+        assert res.stop_reason == "rel_err"
+        assert res.t_transient > 0
+        hits.append(abs(res.mean - 1.0) < 2 * res.stderr)
+    assert np.mean(hits) >= 0.85
+
+
+def test_stops_at_the_time_cap():
+    res = run_to_steady_state(AR1(0), Accuracy(rel_err=1e-6, t_max=5000.0, min_eff=50))
+    assert res.stop_reason == "t_max"
+    assert res.t_sim == pytest.approx(5000.0)
+    assert res.rel_err > 1e-6

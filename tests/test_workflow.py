@@ -1,0 +1,138 @@
+"""The Snakemake workflow: every config dry-runs, a figure target asks only for its own jobs,
+and config/ci.yaml really runs, producing the four PT figures with complete provenance."""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import ROOT
+from yielding import config as ycfg
+from yielding.cli import main
+
+CONFIGS = sorted((ROOT / "config").glob("*.yaml"))
+CI_FIGURES = ["fig06_1pla1", "fig07_1pla2", "fig10_pt_tau", "fig11_1pla1intermedia"]
+
+
+def snakemake(exe, *args, cwd):
+    """Run Snakemake with this interpreter's environment first on PATH (the jobs call `python`)."""
+    env = {**os.environ, "PATH": os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")])}
+    return subprocess.run(
+        [exe, "-s", str(ROOT / "Snakefile"), "-d", str(cwd), *args], capture_output=True, text=True, env=env
+    )
+
+
+def dry_run_outputs(exe, cwd, *args):
+    proc = snakemake(exe, "-n", *args, cwd=cwd)
+    assert proc.returncode == 0, proc.stderr + proc.stdout
+    return re.findall(r"^\s+output: (.+)$", proc.stdout, flags=re.M)
+
+
+@pytest.mark.parametrize("config_file", CONFIGS, ids=lambda p: p.name)
+def test_every_config_dry_runs(snakemake_exe, tmp_path, config_file):
+    outputs = dry_run_outputs(snakemake_exe, tmp_path, "--configfile", str(config_file))
+    config = ycfg.validate(yaml.safe_load(config_file.read_text()))
+    for fig in config["figures"]:
+        assert any(f"results/figures/{fig}.pdf" in o for o in outputs)
+
+
+def test_one_figure_target_runs_only_its_scene(snakemake_exe, tmp_path):
+    config = ycfg.validate(yaml.safe_load((ROOT / "config" / "ci.yaml").read_text()))
+    outputs = dry_run_outputs(
+        snakemake_exe, tmp_path, "results/figures/fig07_1pla2.pdf", "--configfile", str(ROOT / "config" / "ci.yaml")
+    )
+    points = sorted(o for o in outputs if o.startswith("results/points/"))
+    expected = sorted(f"results/points/{p.stem}.parquet" for p in ycfg.scene_points(config, "pt_smooth"))
+    assert points == expected
+    assert not any("trajectories" in o or "pt_cuspy" in o for o in outputs)
+
+
+def test_snakemake_lint_is_clean(snakemake_exe):
+    proc = snakemake(snakemake_exe, "--lint", cwd=ROOT)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["ruff", "check", "."],
+        ["ruff", "format", "--check", "."],
+        ["snakefmt", "--check", "Snakefile", "workflow/rules"],
+    ],
+    ids=lambda c: " ".join(c[:2]),
+)
+def test_code_is_linted_and_formatted(command):
+    exe = Path(sys.executable).parent / command[0]
+    proc = subprocess.run([str(exe), *command[1:]], cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_conda_env_pins_match_requirements():
+    pins = dict(line.split("==") for line in (ROOT / "requirements.txt").read_text().split() if "==" in line)
+    pins = {k.lower(): v for k, v in pins.items()}
+    env = yaml.safe_load((ROOT / "workflow" / "envs" / "yielding.yaml").read_text())
+    for dep in env["dependencies"]:
+        name, _, version = dep.partition("=")
+        if name != "python":
+            assert pins[name.lower()] == version, name
+
+
+@pytest.fixture(scope="module")
+def ci_run(snakemake_exe, tmp_path_factory):
+    work = tmp_path_factory.mktemp("ci_run")
+    proc = snakemake(snakemake_exe, "--configfile", str(ROOT / "config" / "ci.yaml"), "--cores", "2", cwd=work)
+    assert proc.returncode == 0, proc.stderr[-5000:]
+    return work / "results"
+
+
+@pytest.mark.workflow
+def test_ci_run_makes_the_four_figures(ci_run):
+    for fig in CI_FIGURES:
+        for ext in ("pdf", "png", "parquet"):
+            path = ci_run / "figures" / f"{fig}.{ext}"
+            assert path.stat().st_size > 0, path
+    numbers = pd.read_parquet(ci_run / "figures" / "fig06_1pla1.parquet")
+    assert {"panel", "T", "x", "y", "x_err", "y_err"} <= set(numbers.columns)
+    assert set(numbers["panel"]) == {"a", "a_fit", "b"}
+
+
+@pytest.mark.workflow
+def test_point_results_carry_their_provenance(ci_run):
+    point = pd.read_parquet(ci_run / "points" / "pt_cuspy" / "T=0.01" / "gdot=0.1.parquet")
+    assert len(point) == 1
+    required = {
+        "sigma", "sigma_err", "n_eff", "t_transient", "t_sim", "steps", "wall_s", "cpu_s", "seed", "rng_keys",
+        "yielding_version", "stop_reason", "tau_int", "T", "gdot", "potential", "k0", "a", "b", "H", "eps", "dt",
+        "target_rel_err", "t_max", "scene",
+    }  # fmt: skip
+    assert required <= set(point.columns)
+    row = point.iloc[0]
+    assert row["stop_reason"] in ("rel_err", "t_max")
+    assert row["stop_reason"] == "t_max" or row["rel_err"] <= row["target_rel_err"]
+    flow = pd.read_parquet(ci_run / "flowcurves" / "pt_cuspy.parquet")
+    assert len(flow) == 3 * 4 and flow["T"].is_monotonic_increasing
+    fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
+    assert fit["n_points"] == 4 and fit["sigma_c"] < flow.loc[flow["T"] == 0, "sigma"].min()
+
+
+@pytest.mark.workflow
+def test_cli_reproduces_a_workflow_point_bit_for_bit(ci_run, tmp_path):
+    """The same arguments from the command line give the workflow's result exactly; another seed does not."""
+    config = ycfg.validate(yaml.safe_load((ROOT / "config" / "ci.yaml").read_text()))
+    point = ycfg.find_point(config, "pt_smooth", "0.01", "0.0464159")
+    args = ycfg.point_arguments(config, point)
+    ours = tmp_path / "p.parquet"
+    assert main(["simulate", "pt", *args, "--out", str(ours)]) == 0
+    theirs = pd.read_parquet(ci_run / "points" / f"{point.stem}.parquet").iloc[0]
+    mine = pd.read_parquet(ours).iloc[0]
+    for key in ("sigma", "sigma_err", "steps", "n_eff", "t_transient"):
+        assert mine[key] == theirs[key], key
+    other = tmp_path / "q.parquet"
+    args = [a if not a.startswith("seed=") else "seed=99" for a in args]
+    assert main(["simulate", "pt", *args, "--out", str(other)]) == 0
+    assert pd.read_parquet(other).iloc[0]["sigma"] != theirs["sigma"]

@@ -1,0 +1,97 @@
+# Config loading and validation, and the helpers that turn a config into target lists.
+import json
+import os
+import shlex
+import sys
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+SRC = Path(workflow.basedir) / "src"
+sys.path.insert(0, str(SRC))
+
+import jsonschema  # noqa: E402
+import yielding.config as ycfg  # noqa: E402
+
+
+def _validated(config):
+    """Schema (with defaults) through snakemake.utils.validate, then the physical checks."""
+    try:
+        validate(config, schema=str(ycfg.SCHEMA_PATH))
+    except WorkflowError as err:
+        if not isinstance(err.__context__, jsonschema.ValidationError):
+            raise
+        raise WorkflowError(ycfg.error_message(err.__context__)) from None
+    try:
+        ycfg.check(config)
+    except ycfg.ConfigError as err:
+        raise WorkflowError(str(err)) from None
+    return config
+
+
+_validated(config)
+RESULTS = config["results"]
+# Jobs run `python -m yielding` from this checkout's src/, whichever environment (.venv,
+# --sdm conda, a cluster node) provides the dependencies.
+os.environ.update(PYTHONPATH=str(SRC))
+
+
+wildcard_constraints:
+    scene=r"[A-Za-z][A-Za-z0-9_]*",
+    fig=r"fig[0-9]{2}_[A-Za-z0-9_]+",
+    T=r"[0-9.e+-]+",
+    drive=r"gdot|sigma",
+    value=r"[0-9.e+-]+",
+
+
+def point_file(p):
+    return f"{RESULTS}/points/{p.stem}.parquet"
+
+
+def scene_point_files(scene):
+    return [point_file(p) for p in ycfg.scene_points(config, scene)]
+
+
+def simulate_args(wildcards):
+    p = ycfg.find_point(config, wildcards.scene, wildcards.T, wildcards.value)
+    return " ".join(shlex.quote(a) for a in ycfg.point_arguments(config, p))
+
+
+def trajectory_args(wildcards):
+    scene = figure_spec(wildcards.fig)["scenes"][0]
+    p = ycfg.find_point(config, scene, "0", wildcards.value)
+    return " ".join(
+        shlex.quote(a) for a in ycfg.point_arguments(config, p, with_accuracy=False)
+    )
+
+
+def figure_spec(fig):
+    return config["figures"][fig]
+
+
+def trajectory_files(fig):
+    scene = config["scenes"][figure_spec(fig)["scenes"][0]]
+    return [
+        f"{RESULTS}/trajectories/{fig}/gdot={ycfg.fmt(g)}.parquet"
+        for g in ycfg.grid_values(scene["gdot"])
+    ]
+
+
+def figure_inputs(wildcards):
+    spec = figure_spec(wildcards.fig)
+    scene = spec["scenes"][0]
+    if spec["kind"] == "trajectory":
+        return trajectory_files(wildcards.fig)
+    inputs = [f"{RESULTS}/flowcurves/{scene}.parquet"]
+    if 0 in config["scenes"][scene]["temperatures"]:
+        inputs.append(f"{RESULTS}/fits/{scene}/T0.parquet")
+    return inputs
+
+
+def all_figures():
+    return [
+        f"{RESULTS}/figures/{fig}.{ext}"
+        for fig in config["figures"]
+        for ext in ("pdf", "png", "parquet")
+    ]
