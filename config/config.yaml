@@ -1,37 +1,61 @@
-# Tiny configuration for the tests: every figure kind of the PT model in well under a minute.
+# Default reproduction: every figure the pipeline makes, sized for a 2-core laptop.
+# The paper's scale (longer runs, more temperatures, lower strain rates) is in config/paper.yaml.
+# Each scene is one model, its parameters, temperatures, driving grid, accuracy and seed;
+# each figure names the scene it draws and the exponents of its collapse.
 results: results
 
 scenes:
-  pt_cuspy:
+  pt_cuspy:  # Fig. 6: PT, cuspy potential, H = 2/3
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
-    temperatures: [0, 0.003, 0.01]
-    gdot: {logspace: [-2, -1, 4]}
-    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
-    seed: 1
-  pt_smooth:
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
+    temperatures: [0, 0.001, 0.003, 0.01, 0.03]
+    gdot: {logspace: [-3.5, -1, 6]}
+    accuracy: {rel_err: 0.003, t_max: 1.0e+7}
+    fit_T0: {gdot_max: 0.11}
+    seed: 6
+  pt_smooth:  # Fig. 7: PT, smooth potential, H = 2/3
     model: pt
-    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
-    temperatures: [0, 0.01]
-    gdot: {logspace: [-2, -1, 4]}
-    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
-    seed: 2
-  pt_omega:
+    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
+    temperatures: [0, 0.003, 0.01, 0.03, 0.1]
+    gdot: {logspace: [-2.5, -0.5, 5]}
+    accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 3.0e+6}
+    seed: 7
+  pt_omega:  # Fig. 11: PT, generic potential with omega = 3/2
     model: pt
-    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
-    temperatures: [0, 0.01]
-    gdot: {logspace: [-2, -1, 4]}
-    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
-    seed: 3
-  pt_tau:
+    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
+    temperatures: [0, 0.003, 0.01, 0.03, 0.1]
+    gdot: {logspace: [-2.5, -0.5, 5]}
+    accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 2.0e+6}
+    seed: 11
+  pt_tau:  # Fig. 10: T = 0, a = 0 trajectories, slow and fast drive
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.01}
     temperatures: [0]
     gdot: [1.0e-3, 0.5]
-    seed: 4
+    seed: 10
 
 figures:
-  fig06_1pla1: {kind: flow_collapse, scenes: [pt_cuspy], psi: 0.75, inv_alpha: 0.5}
-  fig07_1pla2: {kind: flow_collapse, scenes: [pt_smooth], psi: 1.3333333333333333, inv_alpha: 0.6666666666666666}
-  fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 1500}
-  fig11_1pla1intermedia: {kind: flow_collapse, scenes: [pt_omega], psi: 1.1, inv_alpha: 0.6}
+  fig06_1pla1:
+    kind: flow_collapse
+    scenes: [pt_cuspy]
+    psi: 0.75
+    inv_alpha: 0.5
+    caption: "Fig. 6: PT, cuspy potential, H = 2/3; collapse with omega = 1: psi = 3/4, 1/alpha = 1/2"
+  fig07_1pla2:
+    kind: flow_collapse
+    scenes: [pt_smooth]
+    psi: 1.3333333333333333
+    inv_alpha: 0.6666666666666666
+    caption: "Fig. 7: PT, smooth potential, H = 2/3; collapse with omega = 2: psi = 4/3, 1/alpha = 2/3"
+  fig10_pt_tau:
+    kind: trajectory
+    scenes: [pt_tau]
+    strain: 3.0
+    samples: 3000
+    caption: "Fig. 10: PT at T = 0, a = 0: x(t) and w(t), slow (black) and fast (red) drive"
+  fig11_1pla1intermedia:
+    kind: flow_collapse
+    scenes: [pt_omega]
+    psi: 1.1
+    inv_alpha: 0.6
+    caption: "Fig. 11: PT, generic potential omega = 3/2, H = 2/3; collapse with psi = 11/10, 1/alpha = 3/5"

@@ -1,37 +1,42 @@
-# Tiny configuration for the tests: every figure kind of the PT model in well under a minute.
+# The paper's scale, for a cluster (see README: running on a cluster).
+# PT: more temperatures, strain rates down to 1e-5 and 0.1 % (cuspy) to 0.5 % (smooth,
+# omega) standard errors. Thousands of CPU hours for the smooth and omega scenes.
 results: results
 
 scenes:
   pt_cuspy:
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
-    temperatures: [0, 0.003, 0.01]
-    gdot: {logspace: [-2, -1, 4]}
-    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
-    seed: 1
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
+    temperatures: [0, 0.0001, 0.0003, 0.001, 0.003, 0.01, 0.03]
+    gdot: {logspace: [-5, 0, 16]}
+    accuracy: {rel_err: 0.001, t_max: 1.0e+10}
+    fit_T0: {gdot_max: 0.11}
+    seed: 6
   pt_smooth:
     model: pt
-    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
-    temperatures: [0, 0.01]
-    gdot: {logspace: [-2, -1, 4]}
-    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
-    seed: 2
+    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
+    temperatures: [0, 0.001, 0.003, 0.01, 0.03, 0.1]
+    gdot: {logspace: [-4, 0, 13]}
+    accuracy: {rel_err: 0.005, abs_err: 0.001, t_max: 1.0e+10}
+    fit_T0: {gdot_max: 0.35}
+    seed: 7
   pt_omega:
     model: pt
-    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
-    temperatures: [0, 0.01]
-    gdot: {logspace: [-2, -1, 4]}
-    accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
-    seed: 3
+    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
+    temperatures: [0, 0.001, 0.003, 0.01, 0.03, 0.1]
+    gdot: {logspace: [-4, 0, 13]}
+    accuracy: {rel_err: 0.005, abs_err: 0.001, t_max: 1.0e+10}
+    fit_T0: {gdot_max: 0.35}
+    seed: 11
   pt_tau:
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.01}
+    params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.001}
     temperatures: [0]
-    gdot: [1.0e-3, 0.5]
-    seed: 4
+    gdot: [1.0e-4, 0.5]
+    seed: 10
 
 figures:
   fig06_1pla1: {kind: flow_collapse, scenes: [pt_cuspy], psi: 0.75, inv_alpha: 0.5}
   fig07_1pla2: {kind: flow_collapse, scenes: [pt_smooth], psi: 1.3333333333333333, inv_alpha: 0.6666666666666666}
-  fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 1500}
+  fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 3000}
   fig11_1pla1intermedia: {kind: flow_collapse, scenes: [pt_omega], psi: 1.1, inv_alpha: 0.6}

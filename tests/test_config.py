@@ -124,3 +124,15 @@ def test_simulate_help_lists_models_and_defaults(capsys):
     text = capsys.readouterr().out
     for word in ["pt:", "k0 [0.5]", "eps [1e-09]", "potential [cuspy]", "rel_err [0.01]"]:
         assert word in text
+
+
+@pytest.mark.parametrize("group", ["pt_params", "accuracy"])
+def test_readme_parameter_tables_match_the_schema(group):
+    """Every parameter is documented in the README with the schema's default."""
+    readme = (ROOT / "README.md").read_text()
+    for key, sub in ycfg.load_schema()["$defs"][group]["properties"].items():
+        rows = [line for line in readme.splitlines() if line.startswith(f"| `{key}` |")]
+        assert rows, f"README documents no {key}"
+        shown = rows[0].split("|")[2].strip()
+        default = sub["default"]
+        assert (shown == default) if isinstance(default, str) else float(shown) == pytest.approx(default), key

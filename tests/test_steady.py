@@ -101,3 +101,9 @@ def test_stops_at_the_time_cap():
     assert res.stop_reason == "t_max"
     assert res.t_sim == pytest.approx(5000.0)
     assert res.rel_err > 1e-6
+
+
+def test_an_absolute_target_also_stops_the_run():
+    res = run_to_steady_state(AR1(1), Accuracy(rel_err=1e-9, abs_err=2e-3, t_max=1e6, min_eff=50))
+    assert res.stop_reason == "abs_err"
+    assert res.stderr <= 2e-3

@@ -112,8 +112,9 @@ def test_point_results_carry_their_provenance(ci_run):
     }  # fmt: skip
     assert required <= set(point.columns)
     row = point.iloc[0]
-    assert row["stop_reason"] in ("rel_err", "t_max")
-    assert row["stop_reason"] == "t_max" or row["rel_err"] <= row["target_rel_err"]
+    assert row["stop_reason"] in ("rel_err", "abs_err", "t_max")
+    if row["stop_reason"] == "rel_err":
+        assert row["rel_err"] <= row["target_rel_err"]
     flow = pd.read_parquet(ci_run / "flowcurves" / "pt_cuspy.parquet")
     assert len(flow) == 3 * 4 and flow["T"].is_monotonic_increasing
     fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]

@@ -150,6 +150,13 @@ def cmd_figure(args) -> None:
     FIGURES[spec["kind"]](args.name, spec, args.inputs, args.out)
 
 
+def cmd_show(args) -> None:
+    table = read_parquets(args.files)
+    if args.columns:
+        table = table[args.columns.split(",")]
+    print(table.to_markdown(index=False, floatfmt=args.floatfmt))
+
+
 def cmd_check_config(args) -> None:
     import yaml
 
@@ -207,6 +214,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--spec", required=True, help="the figure's config entry, as JSON")
     p.add_argument("--out", required=True, help="the PDF; the PNG and Parquet go beside it")
     p.set_defaults(func=cmd_figure)
+
+    p = sub.add_parser("show", help="print Parquet results as a Markdown table")
+    p.add_argument("files", nargs="+")
+    p.add_argument("--columns", default="", help="comma-separated columns to show")
+    p.add_argument("--floatfmt", default=".4g")
+    p.set_defaults(func=cmd_show)
 
     p = sub.add_parser("check-config", help="validate a config file and count its points")
     p.add_argument("config")

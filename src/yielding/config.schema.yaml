@@ -65,6 +65,11 @@ $defs:
         minimum: 10
         default: 50
         description: fewest effective (independent) samples before the target may be declared met
+      abs_err:
+        type: number
+        minimum: 0
+        default: 0.0
+        description: an absolute standard error that also counts as the target met (0 switches it off)
 
   pt_params:
     description: Prandtl-Tomlinson particle (SPEC 1c)

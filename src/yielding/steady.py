@@ -13,9 +13,9 @@ steps each). This module
    with Sokal's automatic window (the smallest ``M >= c tau(M)``, c = 5), and the standard
    error ``sqrt(var * tau / m)`` of the mean of the ``m`` kept blocks, with
    ``n_eff = m / tau`` effective samples;
-4. runs the system in growing chunks until ``stderr <= rel_err * |mean|`` with at least
-   ``min_eff`` effective samples and a settled transient, or until ``t_max`` (recorded in
-   ``stop_reason``).
+4. runs the system in growing chunks until ``stderr <= rel_err * |mean|`` (or, if given,
+   ``stderr <= abs_err``) with at least ``min_eff`` effective samples and a settled
+   transient, or until ``t_max`` (recorded in ``stop_reason``).
 """
 
 import logging
@@ -34,6 +34,7 @@ class Accuracy:
     rel_err: float = 0.01
     t_max: float = 1.0e6
     min_eff: int = 50
+    abs_err: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -65,7 +66,7 @@ class SteadyState:
     t_transient: float
     t_sim: float
     steps: int
-    stop_reason: str  # "rel_err" (target met) or "t_max" (time cap)
+    stop_reason: str  # "rel_err" or "abs_err" (that target met) or "t_max" (time cap)
     settled: bool
     n_blocks: int
     block_time: float
@@ -157,8 +158,15 @@ def estimate(y: np.ndarray) -> Estimate:
     return Estimate(float(kept.mean()), stderr, m / tau, tau, d, len(y), settled)
 
 
-def converged(est: Estimate, acc: Accuracy) -> bool:
-    return est.settled and est.n_eff >= acc.min_eff and est.rel_err <= acc.rel_err
+def target_met(est: Estimate, acc: Accuracy) -> str | None:
+    """``"rel_err"`` or ``"abs_err"`` (whichever target the estimate meets), else None."""
+    if not (est.settled and est.n_eff >= acc.min_eff):
+        return None
+    if est.rel_err <= acc.rel_err:
+        return "rel_err"
+    if est.stderr <= acc.abs_err:
+        return "abs_err"
+    return None
 
 
 def run_to_steady_state(
@@ -180,7 +188,7 @@ def run_to_steady_state(
         series.extend(system.advance(chunk))
         done += chunk
         est = estimate(series.values)
-        reason = "rel_err" if converged(est, acc) else ("t_max" if done >= max_samples else None)
+        reason = target_met(est, acc) or ("t_max" if done >= max_samples else None)
         now = time.monotonic()
         if reason or now - last_report >= report_every:
             last_report = now
