@@ -1,4 +1,4 @@
-# Tiny configuration for the tests: every figure kind of the PT model in well under a minute.
+# Tiny configuration for the tests: every scene kind and figure, in well under a minute.
 results: results
 
 scenes:
@@ -23,6 +23,20 @@ scenes:
     gdot: {logspace: [-2, -1, 4]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
     seed: 3
+  ham_cuspy:
+    model: hamiltonian
+    params: {potential: cuspy, L: 16}
+    temperatures: [0, 0.002]
+    sigma: [0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
+    accuracy: {rel_err: 0.05, abs_err: 1.0e-3, t_max: 400.0, min_eff: 10}
+    seed: 5
+  ham_smooth:
+    model: hamiltonian
+    params: {potential: smooth, L: 16}
+    temperatures: [0, 0.005]
+    sigma: [0.08, 0.1, 0.12, 0.15, 0.2, 0.25]
+    accuracy: {rel_err: 0.05, abs_err: 1.0e-3, t_max: 400.0, min_eff: 10}
+    seed: 8
   pt_tau:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.01}
@@ -31,6 +45,13 @@ scenes:
     seed: 4
 
 figures:
+  fig01_512parab: {kind: flow_collapse, scenes: [ham_cuspy], psi: 0.75, inv_alpha: 0.5, panels: [lin, log, collapse]}
+  fig02_256smooth:
+    kind: flow_collapse
+    scenes: [ham_smooth]
+    psi: 1.3333333333333333
+    inv_alpha: 0.6666666666666666
+    panels: [lin, log, collapse]
   fig06_1pla1: {kind: flow_collapse, scenes: [pt_cuspy], psi: 0.75, inv_alpha: 0.5}
   fig07_1pla2: {kind: flow_collapse, scenes: [pt_smooth], psi: 1.3333333333333333, inv_alpha: 0.6666666666666666}
   fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 1500}

@@ -5,6 +5,22 @@
 results: results
 
 scenes:
+  ham_cuspy:  # Fig. 1: Hamiltonian model, cuspy (parabolic) potentials (paper: 512^2)
+    model: hamiltonian
+    params: {potential: cuspy, L: 64, amplitude: 1.0, dt: 0.1}
+    temperatures: [0, 0.0001, 0.0003, 0.001, 0.003]
+    sigma: [0.44, 0.46, 0.48, 0.5, 0.52, 0.54, 0.56, 0.58, 0.6, 0.62, 0.64, 0.66, 0.68]
+    accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
+    fit_T0: {sigma_max: 0.66}
+    seed: 1
+  ham_smooth:  # Fig. 2: Hamiltonian model, smooth (sinusoidal) potentials (paper: 256^2)
+    model: hamiltonian
+    params: {potential: smooth, L: 64, amplitude: 1.0, dt: 0.1}
+    temperatures: [0, 0.001, 0.003, 0.01]
+    sigma: [0.04, 0.05, 0.06, 0.07, 0.08, 0.09, 0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16]
+    accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
+    fit_T0: {sigma_max: 0.15}
+    seed: 2
   pt_cuspy:  # Fig. 6: PT, cuspy potential, H = 2/3
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
@@ -35,6 +51,20 @@ scenes:
     seed: 10
 
 figures:
+  fig01_512parab:
+    kind: flow_collapse
+    scenes: [ham_cuspy]
+    psi: 0.75
+    inv_alpha: 0.5
+    panels: [lin, log, collapse]
+    caption: "Fig. 1: Hamiltonian model, cuspy potentials, L = 64 (paper: 512); collapse psi = 3/4, alpha = 2"
+  fig02_256smooth:
+    kind: flow_collapse
+    scenes: [ham_smooth]
+    psi: 1.3333333333333333
+    inv_alpha: 0.6666666666666666
+    panels: [lin, log, collapse]
+    caption: "Fig. 2: Hamiltonian model, smooth potentials, L = 64 (paper: 256); collapse psi = 4/3, alpha = 3/2"
   fig06_1pla1:
     kind: flow_collapse
     scenes: [pt_cuspy]

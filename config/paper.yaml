@@ -4,6 +4,22 @@
 results: results
 
 scenes:
+  ham_cuspy:
+    model: hamiltonian
+    params: {potential: cuspy, L: 512, amplitude: 1.0, dt: 0.1}
+    temperatures: [0, 0.00003, 0.0001, 0.0003, 0.001, 0.003, 0.01, 0.02]
+    sigma: {logspace: [-0.4, -0.13, 28]}
+    accuracy: {rel_err: 0.005, abs_err: 1.0e-7, t_max: 1.0e+5, min_eff: 200}
+    fit_T0: {sigma_max: 0.66}
+    seed: 1
+  ham_smooth:
+    model: hamiltonian
+    params: {potential: smooth, L: 256, amplitude: 1.0, dt: 0.1}
+    temperatures: [0, 0.0003, 0.001, 0.003, 0.01, 0.02]
+    sigma: {logspace: [-1.4, -0.8, 25]}
+    accuracy: {rel_err: 0.005, abs_err: 1.0e-7, t_max: 1.0e+5, min_eff: 200}
+    fit_T0: {sigma_max: 0.15}
+    seed: 2
   pt_cuspy:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
@@ -36,6 +52,13 @@ scenes:
     seed: 10
 
 figures:
+  fig01_512parab: {kind: flow_collapse, scenes: [ham_cuspy], psi: 0.75, inv_alpha: 0.5, panels: [lin, log, collapse]}
+  fig02_256smooth:
+    kind: flow_collapse
+    scenes: [ham_smooth]
+    psi: 1.3333333333333333
+    inv_alpha: 0.6666666666666666
+    panels: [lin, log, collapse]
   fig06_1pla1: {kind: flow_collapse, scenes: [pt_cuspy], psi: 0.75, inv_alpha: 0.5}
   fig07_1pla2: {kind: flow_collapse, scenes: [pt_smooth], psi: 1.3333333333333333, inv_alpha: 0.6666666666666666}
   fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 3000}

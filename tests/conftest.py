@@ -9,10 +9,14 @@ from yielding.config import load_schema
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def pt_defaults() -> dict:
-    """The pt model's parameters with the schema's defaults."""
-    props = load_schema()["$defs"]["pt_params"]["properties"]
+def model_defaults(model: str) -> dict:
+    """A model's parameters with the schema's defaults."""
+    props = load_schema()["$defs"][f"{model}_params"]["properties"]
     return {k: v["default"] for k, v in props.items()}
+
+
+def pt_defaults() -> dict:
+    return model_defaults("pt")
 
 
 @pytest.fixture

@@ -107,3 +107,21 @@ def test_an_absolute_target_also_stops_the_run():
     res = run_to_steady_state(AR1(1), Accuracy(rel_err=1e-9, abs_err=2e-3, t_max=1e6, min_eff=50))
     assert res.stop_reason == "abs_err"
     assert res.stderr <= 2e-3
+
+
+class Stopping(AR1):
+    """An AR(1) process that stops (sets ``arrested``) after 300 samples."""
+
+    arrested = False
+
+    def advance(self, n):
+        out = super().advance(min(n, 300 - self.steps))
+        self.arrested = self.steps >= 300
+        return out
+
+
+def test_an_arrested_system_is_a_result():
+    res = run_to_steady_state(Stopping(0), Accuracy(rel_err=1e-3, t_max=1e6))
+    assert res.stop_reason == "arrested"
+    assert (res.mean, res.stderr) == (0.0, 0.0)
+    assert res.t_sim == 300

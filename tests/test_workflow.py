@@ -16,7 +16,14 @@ from yielding import config as ycfg
 from yielding.cli import main
 
 CONFIGS = sorted((ROOT / "config").glob("*.yaml"))
-CI_FIGURES = ["fig06_1pla1", "fig07_1pla2", "fig10_pt_tau", "fig11_1pla1intermedia"]
+CI_FIGURES = [
+    "fig01_512parab",
+    "fig02_256smooth",
+    "fig06_1pla1",
+    "fig07_1pla2",
+    "fig10_pt_tau",
+    "fig11_1pla1intermedia",
+]
 
 
 def snakemake(exe, *args, cwd):
@@ -30,7 +37,8 @@ def snakemake(exe, *args, cwd):
 def dry_run_outputs(exe, cwd, *args):
     proc = snakemake(exe, "-n", *args, cwd=cwd)
     assert proc.returncode == 0, proc.stderr + proc.stdout
-    return re.findall(r"^\s+output: (.+)$", proc.stdout, flags=re.M)
+    lines = re.findall(r"^\s+output: (.+)$", proc.stdout, flags=re.M)
+    return [path for line in lines for path in line.split(", ")]
 
 
 @pytest.mark.parametrize("config_file", CONFIGS, ids=lambda p: p.name)
@@ -50,6 +58,23 @@ def test_one_figure_target_runs_only_its_scene(snakemake_exe, tmp_path):
     expected = sorted(f"results/points/{p.stem}.parquet" for p in ycfg.scene_points(config, "pt_smooth"))
     assert points == expected
     assert not any("trajectories" in o or "pt_cuspy" in o for o in outputs)
+
+
+def test_chained_points_start_from_their_predecessors_state(snakemake_exe, tmp_path):
+    """Hamiltonian scenes run the paper's protocol: at each T, from the largest stress down."""
+    proc = snakemake(snakemake_exe, "-n", "results/figures/fig01_512parab.pdf", "--configfile",
+                     str(ROOT / "config" / "ci.yaml"), cwd=tmp_path)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    jobs = {}
+    for block in proc.stdout.split("rule simulate:")[1:]:
+        out = re.search(r"output: results/points/(\S+)\.parquet", block).group(1)
+        inp = re.search(r"input: results/states/(\S+)\.npz", block)
+        jobs[out] = inp.group(1) if inp else None
+    sigmas = [0.8, 0.7, 0.65, 0.6, 0.55, 0.5]
+    for T in ("0", "0.002"):
+        assert jobs[f"ham_cuspy/T={T}/sigma=0.8"] is None
+        for hi, lo in zip(sigmas, sigmas[1:], strict=False):
+            assert jobs[f"ham_cuspy/T={T}/sigma={lo:g}"] == f"ham_cuspy/T={T}/sigma={hi:g}"
 
 
 def test_snakemake_lint_is_clean(snakemake_exe):
@@ -98,7 +123,7 @@ def test_ci_run_makes_the_four_figures(ci_run):
             assert path.stat().st_size > 0, path
     numbers = pd.read_parquet(ci_run / "figures" / "fig06_1pla1.parquet")
     assert {"panel", "T", "x", "y", "x_err", "y_err"} <= set(numbers.columns)
-    assert set(numbers["panel"]) == {"a", "a_fit", "b"}
+    assert set(numbers["panel"]) == {"a", "b"} and set(numbers["kind"]) == {"log", "collapse"}
 
 
 @pytest.mark.workflow
@@ -117,6 +142,9 @@ def test_point_results_carry_their_provenance(ci_run):
         assert row["rel_err"] <= row["target_rel_err"]
     flow = pd.read_parquet(ci_run / "flowcurves" / "pt_cuspy.parquet")
     assert len(flow) == 3 * 4 and flow["T"].is_monotonic_increasing
+    chain = pd.read_parquet(ci_run / "points" / "ham_cuspy" / "T=0" / "sigma=0.7.parquet").iloc[0]
+    assert chain["initial_state"].endswith("ham_cuspy/T=0/sigma=0.8.npz")
+    assert chain["observable"] == "gdot" and {"gdot", "gdot_err", "L", "amplitude"} <= set(chain.index)
     fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
     assert fit["n_points"] == 4 and fit["sigma_c"] < flow.loc[flow["T"] == 0, "sigma"].min()
 

@@ -15,7 +15,7 @@ import jsonschema
 import pandas as pd
 
 from . import config as cfg
-from .io import provenance, read_parquets, write_parquet
+from .io import load_state, provenance, read_parquets, save_state, write_parquet
 from .models import MODELS
 
 log = logging.getLogger("yielding")
@@ -86,7 +86,7 @@ def _parameter_help() -> str:
     lines = ["models and their parameters (key=value, default in brackets):"]
     for model, mod in MODELS.items():
         lines.append(f"\n  {model}: {defs[f'{model}_params']['description']}")
-        lines.append(f"    {mod.DRIVE} (required): driving value; T [0]: temperature; seed [0]")
+        lines.append(f"    {mod.DRIVE} (required): imposed {mod.DRIVE}; T [0]: temperature; seed [0]")
         for key, sub in defs[f"{model}_params"]["properties"].items():
             lines.append(f"    {key} [{sub.get('default')}]: {sub.get('description', '')}")
     lines.append("\n  accuracy (every model):")
@@ -104,8 +104,12 @@ def cmd_simulate(args) -> None:
     params, rest = _split(args.model, values, acc_props)
     accuracy = Accuracy(**{k: rest.pop(k) for k in acc_props})
     drive = MODELS[args.model].DRIVE
-    row = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy)
+    state = load_state(args.state_in) if args.state_in else None
+    row, final = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy, state)
     row["scene"] = args.scene
+    row["initial_state"] = args.state_in or ""
+    if args.state_out:
+        save_state(final, args.state_out)
     write_parquet(pd.DataFrame([row]), args.out)
 
 
@@ -139,7 +143,7 @@ def cmd_fit_t0(args) -> None:
     from .analysis.fits import fit_t0
 
     table = pd.read_parquet(args.flowcurve)
-    fit = fit_t0(table, gdot_min=args.gdot_min, gdot_max=args.gdot_max)
+    fit = fit_t0(table, args.gdot_min, args.gdot_max, args.sigma_min, args.sigma_max)
     write_parquet(pd.DataFrame([{**fit, "scene": args.scene, **provenance()}]), args.out)
 
 
@@ -184,6 +188,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("assignments", nargs="*", metavar="key=value")
     p.add_argument("--out", required=True, help="Parquet file of the result (written atomically)")
     p.add_argument("--scene", default="", help="scene name recorded with the result")
+    p.add_argument("--state-in", default="", help="start from this state (.npz) instead of the model's own start")
+    p.add_argument("--state-out", default="", help="write the final physical state here (.npz)")
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser(
@@ -204,6 +210,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("flowcurve")
     p.add_argument("--gdot-min", type=float, default=0.0)
     p.add_argument("--gdot-max", type=float, default=float("inf"))
+    p.add_argument("--sigma-min", type=float, default=-float("inf"))
+    p.add_argument("--sigma-max", type=float, default=float("inf"))
     p.add_argument("--scene", default="")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_fit_t0)

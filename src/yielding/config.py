@@ -105,10 +105,15 @@ def _unique_formatted(values, where: str) -> None:
 def check(config: dict) -> None:
     """What the schema cannot say; raises :class:`ConfigError` naming the key and value."""
     scenes = config["scenes"]
+    drives = {mod.DRIVE for mod in MODELS.values()}
     for name, scene in scenes.items():
         model = MODELS[scene["model"]]
         _unique_formatted(scene["temperatures"], f"scenes.{name}.temperatures")
         drive = model.DRIVE
+        for other in sorted(drives - {drive} & set(scene)):
+            raise ConfigError(
+                f"config key scenes.{name}.{other}: the {scene['model']} model is driven by {drive}, not {other}"
+            )
         _unique_formatted(grid_values(scene[drive]), f"scenes.{name}.{drive}")
         for key, value, why in model.check_params(scene["params"]):
             raise ConfigError(f"config key scenes.{name}.params.{key} = {value!r}: {why}")
@@ -164,6 +169,14 @@ def scene_points(config: dict, scene: str) -> list[Point]:
         for T in spec["temperatures"]
         for v in grid_values(spec[model.DRIVE])
     ]
+
+
+def previous_point(config: dict, p: Point) -> Point | None:
+    """The point a chained point starts from: same T, the next larger driving value."""
+    if config["scenes"][p.scene]["protocol"] != "chain":
+        return None
+    larger = [q for q in scene_points(config, p.scene) if q.T == p.T and q.value > p.value]
+    return min(larger, key=lambda q: q.value) if larger else None
 
 
 def find_point(config: dict, scene: str, T_str: str, value_str: str) -> Point:

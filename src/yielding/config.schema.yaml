@@ -121,13 +121,54 @@ $defs:
         default: 0.01
         description: Euler-Maruyama time step
 
+  hamiltonian_params:
+    description: 2D Hamiltonian model with disordered potentials (SPEC 1a)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      potential:
+        enum: [cuspy, smooth]
+        default: cuspy
+        description: "-V'(e) in an interval of width Delta: cuspy A (e0 - e), smooth A (Delta/2pi) sin(2pi (e0 - e)/Delta)"
+      L:
+        type: integer
+        minimum: 2
+        maximum: 8192
+        default: 64
+        description: linear size of the periodic L x L lattice
+      amplitude:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: prefactor A of -V'
+      dt:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.1
+        description: Euler-Maruyama time step (the paper's 0.1)
+      kernel:
+        enum: [continuum, lattice]
+        default: continuum
+        description: "q^2 in the Eshelby kernel: continuum q^2, or lattice 2 - 2 cos q"
+      flow_sigma:
+        type: number
+        default: 1.0
+        description: stress of the flowing state an independent start begins from
+      flow_time:
+        type: number
+        minimum: 0
+        default: 0.0
+        description: time at flow_sigma before an independent start is measured (0 starts from e = 0)
+
   scene:
     type: object
     additionalProperties: false
     required: [model, temperatures, seed]
     properties:
       model:
-        enum: [pt]
+        enum: [pt, hamiltonian]
         description: which model the scene runs
       params:
         type: object
@@ -140,6 +181,15 @@ $defs:
       gdot:
         $ref: "#/$defs/grid"
         description: imposed strain rates (strain-controlled models)
+      sigma:
+        $ref: "#/$defs/grid"
+        description: imposed stresses (stress-controlled models)
+      protocol:
+        enum: [chain, independent]
+        description: >
+          chain: at each T the points run from the largest driving value down, each starting
+          from the state the previous one ended in (the paper's protocol); independent: each
+          point starts afresh
       accuracy: {$ref: "#/$defs/accuracy", default: {}}
       seed:
         type: integer
@@ -153,12 +203,21 @@ $defs:
         properties:
           gdot_min: {type: number, minimum: 0, default: 0.0}
           gdot_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300}
+          sigma_min: {type: number, default: -1.0e+300}
+          sigma_max: {type: number, default: 1.0e+300}
     allOf:
       - if: {properties: {model: {const: pt}}}
         then:
           required: [gdot]
           properties:
             params: {$ref: "#/$defs/pt_params"}
+            protocol: {enum: [independent], default: independent}
+      - if: {properties: {model: {const: hamiltonian}}}
+        then:
+          required: [sigma]
+          properties:
+            params: {$ref: "#/$defs/hamiltonian_params"}
+            protocol: {default: chain}
 
   figure:
     type: object
@@ -191,6 +250,13 @@ $defs:
                 - {type: number}
               default: fit
               description: critical stress of the collapse; 'fit' takes it from the scene's T = 0 fit
+            panels:
+              type: array
+              minItems: 1
+              uniqueItems: true
+              items: {enum: [lin, log, collapse]}
+              default: [log, collapse]
+              description: "flow curves on linear (lin) or log gdot (log) axes, and the collapse"
       - if: {properties: {kind: {const: trajectory}}}
         then:
           additionalProperties: false

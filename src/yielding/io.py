@@ -38,5 +38,23 @@ def write_parquet(df: pd.DataFrame, path) -> Path:
     return path
 
 
+def save_state(state: dict, path) -> Path:
+    """Write a model's physical state (arrays and scalars) to ``path`` (``.npz``), atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp.npz")
+    try:
+        np.savez(tmp, **state)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+def load_state(path) -> dict:
+    with np.load(path) as data:
+        return {key: data[key] for key in data.files}
+
+
 def read_parquets(paths) -> pd.DataFrame:
     return pd.concat([pd.read_parquet(p) for p in paths], ignore_index=True)

@@ -6,21 +6,23 @@ import time
 from .config import fmt
 from .io import provenance
 from .models import MODELS
-from .noise import point_rng
 from .steady import Accuracy, run_to_steady_state
 
 log = logging.getLogger(__name__)
 
 
-def simulate_point(model: str, params: dict, T: float, drive: float, seed: int, accuracy: Accuracy) -> dict:
-    """Run one (T, driving value) point of ``model`` to its steady state; one result row.
+def simulate_point(
+    model: str, params: dict, T: float, drive: float, seed: int, accuracy: Accuracy, state=None
+) -> tuple[dict, dict]:
+    """Run one (T, driving value) point of ``model`` to its steady state, from ``state`` if
+    given; returns its result row and its final physical state.
 
     The point's random stream is ``point_rng(seed, fmt(T), fmt(drive))``, so the same
     arguments give the same result bit for bit, from the workflow or from the command line.
     """
     mod = MODELS[model]
     keys = (fmt(T), fmt(drive))
-    system = mod.make_system(params, T, drive, point_rng(seed, *keys))
+    system = mod.make_system(params, T, drive, seed, state)
     log.info("%s: T=%s %s=%s params=%s accuracy=%s", model, keys[0], mod.DRIVE, keys[1], params, accuracy)
     wall, cpu = time.perf_counter(), time.process_time()
     result = run_to_steady_state(system, accuracy)
@@ -55,4 +57,4 @@ def simulate_point(model: str, params: dict, T: float, drive: float, seed: int, 
         result.steps,
         wall,
     )
-    return row
+    return row, system.get_state()

@@ -15,7 +15,9 @@ steps each). This module
    ``n_eff = m / tau`` effective samples;
 4. runs the system in growing chunks until ``stderr <= rel_err * |mean|`` (or, if given,
    ``stderr <= abs_err``) with at least ``min_eff`` effective samples and a settled
-   transient, or until ``t_max`` (recorded in ``stop_reason``).
+   transient, or until ``t_max`` (recorded in ``stop_reason``). A system that reports
+   itself ``arrested`` (a finite athermal system that stopped flowing) ends the run with
+   mean 0 and error 0: a result, not a failure.
 """
 
 import logging
@@ -66,7 +68,7 @@ class SteadyState:
     t_transient: float
     t_sim: float
     steps: int
-    stop_reason: str  # "rel_err" or "abs_err" (that target met) or "t_max" (time cap)
+    stop_reason: str  # "rel_err" or "abs_err" (that target met), "t_max" (time cap) or "arrested"
     settled: bool
     n_blocks: int
     block_time: float
@@ -175,8 +177,9 @@ def run_to_steady_state(
     """Run ``system`` until its steady-state mean meets ``acc`` or simulated time reaches ``acc.t_max``.
 
     ``system`` has ``dt``, ``sample_steps``, ``steps``, ``time`` and ``advance(n)``, which
-    returns the means of ``n`` consecutive samples. Chunks grow as a quarter of the run so
-    far, so the run overshoots the point where the target is met by at most a quarter.
+    returns the means of up to ``n`` consecutive samples (fewer only if it sets its optional
+    ``arrested``). Chunks grow as a quarter of the run so far, so the run overshoots the
+    point where the target is met by at most a quarter.
     """
     series = BlockSeries()
     sample_time = system.sample_steps * system.dt
@@ -187,6 +190,22 @@ def run_to_steady_state(
         chunk = int(min(max(first_chunk, done // 4), max_chunk, max_samples - done))
         series.extend(system.advance(chunk))
         done += chunk
+        if getattr(system, "arrested", False):
+            log.info("t=%.4g steps=%d: the system stopped flowing -> stop (arrested)", system.time, system.steps)
+            return SteadyState(
+                mean=0.0,
+                stderr=0.0,
+                rel_err=0.0,
+                n_eff=0.0,
+                tau_int=0.0,
+                t_transient=system.time,
+                t_sim=system.time,
+                steps=system.steps,
+                stop_reason="arrested",
+                settled=True,
+                n_blocks=series.n,
+                block_time=series.width * sample_time,
+            )
         est = estimate(series.values)
         reason = target_met(est, acc) or ("t_max" if done >= max_samples else None)
         now = time.monotonic()

@@ -53,6 +53,17 @@ def scene_point_files(scene):
     return [point_file(p) for p in ycfg.scene_points(config, scene)]
 
 
+def state_file(p):
+    return f"{RESULTS}/states/{p.stem}.npz"
+
+
+def previous_state(wildcards):
+    """{"state": file} of the point a chained point starts from, or {} for a chain's first."""
+    p = ycfg.find_point(config, wildcards.scene, wildcards.T, wildcards.value)
+    q = ycfg.previous_point(config, p)
+    return {"state": state_file(q)} if q else {}
+
+
 def simulate_args(wildcards):
     p = ycfg.find_point(config, wildcards.scene, wildcards.T, wildcards.value)
     return " ".join(shlex.quote(a) for a in ycfg.point_arguments(config, p))
@@ -63,6 +74,14 @@ def trajectory_args(wildcards):
     p = ycfg.find_point(config, scene, "0", wildcards.value)
     return " ".join(
         shlex.quote(a) for a in ycfg.point_arguments(config, p, with_accuracy=False)
+    )
+
+
+def fit_range_args(wildcards):
+    """--gdot-min 0.0 --gdot-max ... from the scene's fit_T0 entry."""
+    fit = config["scenes"][wildcards.scene]["fit_T0"]
+    return " ".join(
+        f"--{key.replace('_', '-')}={value!r}" for key, value in fit.items()
     )
 
 

@@ -11,8 +11,7 @@ rule fit_t0:
     conda:
         "../envs/yielding.yaml"
     params:
-        gdot_min=lambda w: config["scenes"][w.scene]["fit_T0"]["gdot_min"],
-        gdot_max=lambda w: config["scenes"][w.scene]["fit_T0"]["gdot_max"],
+        range=fit_range_args,
     shell:
-        "python -m yielding fit-t0 {input} --gdot-min {params.gdot_min} --gdot-max {params.gdot_max}"
+        "python -m yielding fit-t0 {input} {params.range}"
         " --scene {wildcards.scene} --out {output} 2> {log}"

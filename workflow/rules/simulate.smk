@@ -2,19 +2,45 @@
 
 
 rule simulate:
+    input:
+        # a chained point starts from the state its predecessor ended in
+        unpack(previous_state),
     output:
-        f"{RESULTS}/points/{{scene}}/T={{T}}/{{drive}}={{value}}.parquet",
+        point=f"{RESULTS}/points/{{scene}}/T={{T}}/{{drive}}={{value}}.parquet",
+        state=f"{RESULTS}/states/{{scene}}/T={{T}}/{{drive}}={{value}}.npz",
     log:
         f"{RESULTS}/logs/simulate/{{scene}}/T={{T}}/{{drive}}={{value}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/simulate/{{scene}}/T={{T}}/{{drive}}={{value}}.tsv"
+    # On a cluster a scene's points (a chain's go together) are batched, --group-components
+    # of them to a job (workflow/profiles/slurm); a local run ignores groups.
+    group:
+        "points_{scene}"
     conda:
         "../envs/yielding.yaml"
+    resources:
+        # Twice the model's bound on the wall time of a point (for nodes slower than the one
+        # its cost figures come from), in whole minutes.
+        runtime=lambda w: 1
+        + int(
+            2
+            * ycfg.MODELS[config["scenes"][w.scene]["model"]].estimated_seconds(
+                config["scenes"][w.scene]["params"],
+                config["scenes"][w.scene]["accuracy"],
+            )
+        )
+        // 60,
+        mem_mb=1000,
+        cpus_per_task=lambda w, threads: threads,
     params:
         model=lambda w: config["scenes"][w.scene]["model"],
         args=simulate_args,
+        state_in=lambda w, input: (
+            f"--state-in {input.state}" if "state" in input.keys() else ""
+        ),
     shell:
-        "python -m yielding simulate {params.model} {params.args} --scene {wildcards.scene} --out {output} 2> {log}"
+        "python -m yielding simulate {params.model} {params.args} {params.state_in} --scene {wildcards.scene}"
+        " --state-out {output.state} --out {output.point} 2> {log}"
 
 
 rule trajectory:

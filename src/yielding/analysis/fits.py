@@ -32,30 +32,36 @@ def _initial_guess(sigma, gdot, w):
     return best[1:]
 
 
-def fit_t0(table: pd.DataFrame, gdot_min: float = 0.0, gdot_max: float = np.inf) -> dict:
-    """Weighted least-squares fit of the T = 0 points with ``gdot_min <= gdot <= gdot_max``.
+def fit_t0(
+    table: pd.DataFrame,
+    gdot_min: float = 0.0,
+    gdot_max: float = np.inf,
+    sigma_min: float = -np.inf,
+    sigma_max: float = np.inf,
+) -> dict:
+    """Weighted least-squares fit of the flowing T = 0 points (gdot > 0) with
+    ``gdot_min <= gdot <= gdot_max`` and ``sigma_min <= sigma <= sigma_max``.
 
     The measured variable (``sigma`` at imposed ``gdot``, or ``gdot`` at imposed ``sigma``)
     carries the error bars. Uncertainties are the square roots of the covariance diagonal
     for the stated error bars (``absolute_sigma``); ``chi2_dof`` says how well they fit.
     """
-    rows = table[(table["T"] == 0) & (table["gdot"] >= gdot_min) & (table["gdot"] <= gdot_max)]
+    g, s = table["gdot"], table["sigma"]
+    keep = (table["T"] == 0) & (g > 0) & (g >= gdot_min) & (g <= gdot_max) & (s >= sigma_min) & (s <= sigma_max)
+    rows = table[keep]
     if len(rows) < MIN_POINTS:
         raise ValueError(
-            f"T = 0 fit: {len(rows)} points with {gdot_min:g} <= gdot <= {gdot_max:g}; at least {MIN_POINTS} needed"
+            f"T = 0 fit: {len(rows)} flowing points with {gdot_min:g} <= gdot <= {gdot_max:g} and "
+            f"{sigma_min:g} <= sigma <= {sigma_max:g}; at least {MIN_POINTS} needed"
         )
     measured = rows["observable"].iloc[0]
     sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
     value = rows[measured].to_numpy(float)
     err = np.maximum(rows[f"{measured}_err"].to_numpy(float), 1e-12 * np.abs(value))
     p0 = _initial_guess(sigma, gdot, 1.0 / err)
-    if measured == "sigma":
-        f, x = sigma_of_gdot, gdot
-        bounds = ([-np.inf, 0.2, -np.inf], [float(sigma.min()), 20.0, np.inf])
-        p0 = (min(p0[0], float(sigma.min()) - 1e-9), *p0[1:])
-    else:
-        f, x = gdot_of_sigma, sigma
-        bounds = ([-np.inf, 0.2, -np.inf], [float(sigma.min()), 20.0, np.inf])
+    f, x = (sigma_of_gdot, gdot) if measured == "sigma" else (gdot_of_sigma, sigma)
+    bounds = ([-np.inf, 0.2, -np.inf], [float(sigma.min()), 20.0, np.inf])
+    p0 = (min(p0[0], float(sigma.min()) - 1e-9), *p0[1:])
     popt, pcov = curve_fit(f, x, value, p0=p0, sigma=err, absolute_sigma=True, bounds=bounds, maxfev=20000)
     perr = np.sqrt(np.diag(pcov))
     chi2 = float(np.sum(((f(x, *popt) - value) / err) ** 2))
@@ -74,5 +80,7 @@ def fit_t0(table: pd.DataFrame, gdot_min: float = 0.0, gdot_max: float = np.inf)
         "n_points": len(rows),
         "gdot_min": float(gdot.min()),
         "gdot_max": float(gdot.max()),
+        "sigma_min": float(sigma.min()),
+        "sigma_max": float(sigma.max()),
         "measured": measured,
     }

@@ -8,23 +8,15 @@ from ..analysis.collapse import collapse
 from ..analysis.fits import sigma_of_gdot
 from .output import save, temperature_colors
 
+TITLES = {"lin": "flow curves", "log": "flow curves, log-lin", "collapse": "collapse"}
 
-def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
-    """(a) gdot against sigma, log-lin, one curve per T, with the T = 0 fit; (b) ``gdot / T^psi``
-    against ``(sigma - sigma_c) / T^(1/alpha)`` with the figure's exponents.
 
-    ``inputs``: the scene's flow-curve table, then (optionally) its T = 0 fit.
-    """
-    table = pd.read_parquet(inputs[0])
-    fit = pd.read_parquet(inputs[1]).iloc[0] if len(inputs) > 1 else None
-    sigma_c = fit["sigma_c"] if spec.get("sigma_c", "fit") == "fit" else float(spec["sigma_c"])
-    psi, inv_alpha = spec["psi"], spec["inv_alpha"]
-    colors = temperature_colors(table["T"])
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(10, 4.2), constrained_layout=True)
+def _flow_panel(ax, table, fit, sigma_c, colors, log: bool) -> list[pd.DataFrame]:
     numbers = []
-
     for T, rows in table.groupby("T"):
-        ax_a.errorbar(
+        if log:
+            rows = rows[rows["gdot"] > 0]  # arrested points (gdot = 0) have no place on a log axis
+        ax.errorbar(
             rows["sigma"],
             rows["gdot"],
             xerr=rows.get("sigma_err"),
@@ -38,7 +30,6 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
         numbers.append(
             pd.DataFrame(
                 {
-                    "panel": "a",
                     "T": T,
                     "x": rows["sigma"],
                     "y": rows["gdot"],
@@ -50,39 +41,52 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     if fit is not None:
         g = np.geomspace(fit["gdot_min"], fit["gdot_max"], 100)
         s = sigma_of_gdot(g, fit["sigma_c"], fit["beta"], np.log(fit["A"]))
-        ax_a.plot(
-            s,
-            g,
-            "--",
-            color="gray",
-            lw=1.5,
-            label=f"T = 0 fit: $\\sigma_c$ = {fit['sigma_c']:.4f}, $\\beta$ = {fit['beta']:.2f}",
-        )
-        numbers.append(pd.DataFrame({"panel": "a_fit", "T": 0.0, "x": s, "y": g, "x_err": 0.0, "y_err": 0.0}))
-    ax_a.axvline(sigma_c, color="gray", ls=":", lw=1)
-    ax_a.set_yscale("log")
-    ax_a.set_xlabel(r"$\sigma$")
-    ax_a.set_ylabel(r"$\dot\gamma$")
-    ax_a.set_title("(a) flow curves")
-    ax_a.legend(fontsize=7)
+        label = f"T = 0 fit: $\\sigma_c$ = {fit['sigma_c']:.4f}, $\\beta$ = {fit['beta']:.2f}"
+        ax.plot(s, g, "--", color="gray", lw=1.5, label=label)
+        numbers.append(pd.DataFrame({"T": 0.0, "x": s, "y": g, "x_err": 0.0, "y_err": 0.0, "curve": "fit"}))
+    ax.axvline(sigma_c, color="gray", ls=":", lw=1)
+    if log:
+        ax.set_yscale("log")
+    ax.set_xlabel(r"$\sigma$")
+    ax.set_ylabel(r"$\dot\gamma$")
+    ax.legend(fontsize=7)
+    return numbers
 
-    scaled = collapse(table, sigma_c, psi, inv_alpha)
-    for T, rows in scaled.groupby("T"):
-        ax_b.errorbar(
-            rows["x"],
-            rows["y"],
-            xerr=rows["x_err"],
-            yerr=rows["y_err"],
-            fmt="o",
-            ms=4,
-            color=colors[T],
-            label=f"T = {T:g}",
-        )
-    numbers.append(scaled.assign(panel="b"))
-    ax_b.set_yscale("log")
-    ax_b.axvline(0.0, color="gray", ls=":", lw=1)
-    ax_b.set_xlabel(rf"$(\sigma - \sigma_c) / T^{{{inv_alpha:.4g}}}$")
-    ax_b.set_ylabel(rf"$\dot\gamma / T^{{{psi:.4g}}}$")
-    ax_b.set_title(rf"(b) collapse, $\psi$ = {psi:.4g}, $1/\alpha$ = {inv_alpha:.4g}, $\sigma_c$ = {sigma_c:.4f}")
+
+def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
+    """Panels named by ``spec["panels"]``: gdot against sigma on linear (``lin``) or
+    log (``log``) axes, one curve per T with the T = 0 fit, and ``collapse``:
+    ``gdot / T^psi`` against ``(sigma - sigma_c) / T^(1/alpha)`` with the figure's exponents.
+
+    ``inputs``: the scene's flow-curve table, then (optionally) its T = 0 fit.
+    """
+    table = pd.read_parquet(inputs[0])
+    fit = pd.read_parquet(inputs[1]).iloc[0] if len(inputs) > 1 else None
+    sigma_c = fit["sigma_c"] if spec.get("sigma_c", "fit") == "fit" else float(spec["sigma_c"])
+    psi, inv_alpha = spec["psi"], spec["inv_alpha"]
+    panels = spec.get("panels", ["log", "collapse"])
+    colors = temperature_colors(table["T"])
+    fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4.2), constrained_layout=True, squeeze=False)
+    numbers = []
+    for label, (ax, panel) in zip("abc", zip(axes[0], panels, strict=True), strict=False):
+        if panel == "collapse":
+            scaled = collapse(table[table["gdot"] > 0], sigma_c, psi, inv_alpha)
+            for T, rows in scaled.groupby("T"):
+                ax.errorbar(
+                    rows["x"], rows["y"], xerr=rows["x_err"], yerr=rows["y_err"], fmt="o", ms=4, color=colors[T],
+                    label=f"T = {T:g}",
+                )  # fmt: skip
+            ax.set_yscale("log")
+            ax.axvline(0.0, color="gray", ls=":", lw=1)
+            ax.set_xlabel(rf"$(\sigma - \sigma_c) / T^{{{inv_alpha:.4g}}}$")
+            ax.set_ylabel(rf"$\dot\gamma / T^{{{psi:.4g}}}$")
+            ax.legend(fontsize=7)
+            title = rf"collapse, $\psi$ = {psi:.4g}, $1/\alpha$ = {inv_alpha:.4g}, $\sigma_c$ = {sigma_c:.4f}"
+            parts = [scaled]
+        else:
+            parts = _flow_panel(ax, table, fit, sigma_c, colors, log=panel == "log")
+            title = TITLES[panel]
+        ax.set_title(f"({label}) {title}", fontsize=9)
+        numbers += [p.assign(panel=label, kind=panel) for p in parts]
     fig.suptitle(spec.get("caption", name), fontsize=9)
     save(fig, pd.concat(numbers, ignore_index=True).assign(figure=name, sigma_c=sigma_c), pdf)

@@ -1,5 +1,12 @@
-"""The models of the pipeline, by the name a scene gives them."""
+"""The models of the pipeline, by the name a scene gives them.
 
-from . import pt
+Each model module has ``DRIVE`` (the imposed variable), ``OBSERVABLE`` (the measured one),
+``make_system(params, T, drive, seed, state=None)`` (a system for the steady-state module:
+``dt``, ``sample_steps``, ``steps``, ``time``, ``advance(n)``, ``get_state()``),
+``check_params(params)`` (the physical limits a schema cannot state), and
+``estimated_seconds(params, accuracy)`` (a bound on a point's wall time, for schedulers).
+"""
 
-MODELS = {"pt": pt}
+from . import hamiltonian, pt
+
+MODELS = {"pt": pt, "hamiltonian": hamiltonian}

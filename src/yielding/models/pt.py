@@ -42,7 +42,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..noise import fill_eta_h
+from ..noise import fill_eta_h, point_rng
 
 POTENTIALS = ("cuspy", "smooth", "omega")
 CUSPY, SMOOTH, OMEGA = range(3)
@@ -254,23 +254,22 @@ class PTSystem:
         return self.run(n_samples, self.sample_steps)["sigma"]
 
     def get_state(self) -> dict:
-        return {
-            "u": float(self._state[0]),
-            "d": float(self._state[1]),
-            "n": int(self._period[0]),
-            "steps": self.steps,
-            "rng": self.rng.bit_generator.state,
-        }
+        """The physical state: position ``x = n + u`` and spring extension ``d = w - x``."""
+        return {"u": self._state[0], "d": self._state[1], "n": self._period[0]}
 
     def set_state(self, state: dict) -> None:
         self._state[:] = (state["u"], state["d"])
         self._period[0] = state["n"]
-        self.steps = int(state["steps"])
-        self.rng.bit_generator.state = state["rng"]
 
 
-def make_system(params: dict, T: float, drive: float, rng: np.random.Generator) -> PTSystem:
-    return PTSystem(params, T, drive, rng)
+def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> PTSystem:
+    """The system of one point, with its own random stream; from x = w = 0 or ``state``."""
+    from ..config import fmt
+
+    system = PTSystem(params, T, drive, point_rng(seed, fmt(T), fmt(drive)))
+    if state is not None:
+        system.set_state(state)
+    return system
 
 
 def check_params(params: dict) -> list[tuple[str, object, str]]:
@@ -312,3 +311,21 @@ def trajectory(
     t = system.dt * steps_per_block * np.arange(1, n_blocks + 1)
     x = (out["n"] - n0) + out["u"]
     return {"t": t, "strain": params["b"] * gdot * t, "x": x, "w": x + out["d"], "sigma": params["k0"] * out["d"]}
+
+
+# Nanoseconds per step, rounded up from the slowest case (T > 0, a > 0) of each potential in
+# the README's speed table (`python benchmarks/bench_pt.py`).
+NS_PER_STEP = {"cuspy": 15.0, "smooth": 35.0, "omega": 60.0}
+STARTUP_SECONDS = 30.0  # a generous allowance for the interpreter, imports and a cold JIT compile
+
+
+def estimated_seconds(params: dict, accuracy: dict) -> float:
+    """An upper bound on one point's wall time, for a scheduler's time limit.
+
+    A point stops at its accuracy target or at ``t_max``, so it takes at most
+    ``t_max / dt`` steps, each costing :data:`NS_PER_STEP` of its potential, plus
+    :data:`STARTUP_SECONDS`. The temperature and strain rate do not enter: they change
+    when the target is met, not the bound.
+    """
+    steps = accuracy["t_max"] / params["dt"]
+    return STARTUP_SECONDS + steps * NS_PER_STEP[params["potential"]] * 1e-9

@@ -1,0 +1,61 @@
+"""The Eshelby propagator's conventions (SPEC 1) and its pyFFTW application."""
+
+import numpy as np
+import pytest
+
+from yielding.eshelby import EshelbyFFT, elastic_field_numpy, eshelby_kernel, self_term
+
+
+def full_grid(L, form="continuum"):
+    """G_q on the full (L, L) frequency grid, from the same formula."""
+    qy = 2 * np.pi * np.fft.fftfreq(L)[:, None]
+    qx = 2 * np.pi * np.fft.fftfreq(L)[None, :]
+    if form == "lattice":
+        qx2, qy2 = 2 - 2 * np.cos(qx), 2 - 2 * np.cos(qy)
+    else:
+        qx2, qy2 = qx**2, qy**2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        G = -4 * qx2 * qy2 / (qx2 + qy2) ** 2
+    G[0, 0] = 0.0
+    return G
+
+
+@pytest.mark.parametrize("L", [2, 3, 8, 15, 64])
+@pytest.mark.parametrize("form", ["continuum", "lattice"])
+def test_kernel_conventions(L, form):
+    G = eshelby_kernel(L, form, q0=0.0)
+    assert G.shape == (L, L // 2 + 1)
+    assert G[0, 0] == 0.0
+    assert np.all((G >= -1.0) & (G <= 0.0))
+    full = full_grid(L, form)
+    np.testing.assert_allclose(G, full[:, : L // 2 + 1], atol=1e-15)
+    np.testing.assert_allclose(full, full.T, atol=1e-15)  # qx <-> qy
+    np.testing.assert_allclose(full, np.roll(full[::-1, :], 1, axis=0), atol=1e-15)  # qy -> -qy
+    np.testing.assert_allclose(full, np.roll(full[:, ::-1], 1, axis=1), atol=1e-15)  # qx -> -qx
+
+
+def test_q0_is_the_models_choice():
+    assert eshelby_kernel(16, q0=-1.0)[0, 0] == -1.0
+    with pytest.raises(ValueError, match="form"):
+        eshelby_kernel(16, "hexagonal")
+
+
+def test_self_term_of_the_continuum_kernel():
+    """G_ii = (1/N) sum_q G_q: about -0.57 for the continuum form with G_0 = -1 (SPEC 1b)."""
+    g = self_term(eshelby_kernel(256, q0=-1.0), 256)
+    assert g == pytest.approx(-0.57, abs=0.01)
+    np.testing.assert_allclose(g, full_grid(256).sum() / 256**2 - 1 / 256**2, rtol=1e-12)
+
+
+@pytest.mark.parametrize("L", [8, 15, 32])
+def test_elastic_field_of_uniform_and_random_fields(L):
+    fft = EshelbyFFT(eshelby_kernel(L), L)
+    fft.source[:] = 3.7
+    assert np.abs(fft.apply()).max() < 1e-14  # a uniform strain makes no field
+    rng = np.random.default_rng(0)
+    e = rng.normal(size=(L, L))
+    fft.source[:] = e
+    field = fft.apply()
+    assert abs(field.mean()) < 1e-15  # G_0 = 0: the field has zero mean
+    np.testing.assert_allclose(field, elastic_field_numpy(e, eshelby_kernel(L)), atol=1e-13)
+    assert np.array_equal(fft.source, e), "the forward transform must not overwrite its input"
