@@ -1,5 +1,6 @@
 # make reproduce: set up .venv from pinned requirements, then run every figure.
 # make test: the same set-up, then the tests (unit, physics, and the workflow on config/ci.yaml).
+# make test-slurm: config/ci.yaml on a one-node SLURM cluster on localhost against a local run (root).
 PYTHON ?= python3
 VENV := .venv
 BIN := $(abspath $(VENV))/bin
@@ -7,7 +8,7 @@ STAMP := $(VENV)/.installed
 CORES ?= 2
 export PATH := $(BIN):$(PATH)
 
-.PHONY: reproduce test lint format bench clean
+.PHONY: reproduce test test-slurm lint format bench clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -21,6 +22,9 @@ reproduce: $(STAMP)
 
 test: $(STAMP)
 	pytest -q
+
+test-slurm: $(STAMP)
+	tests/slurm/run.sh
 
 lint: $(STAMP)
 	ruff check .
