@@ -12,6 +12,7 @@ if not config:
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/analysis.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/fit.smk"
@@ -22,3 +23,5 @@ rule all:
     default_target: True
     input:
         all_figures(),
+        f"{RESULTS}/summary.md",
+        f"{RESULTS}/summary.parquet",

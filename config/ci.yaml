@@ -9,6 +9,7 @@ scenes:
     gdot: {logspace: [-2, -1, 4]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
     seed: 1
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}
   pt_smooth:
     model: pt
     params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
@@ -16,6 +17,8 @@ scenes:
     gdot: {logspace: [-2, -1, 4]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
     seed: 2
+    theory: {psi: 1.3333333333333333, inv_alpha: 0.6666666666666666,
+              paper: {sigma_c: 0.319, master_curve: {C: 0.18, C_prime: 4.5, kappa: 0.4}}}
   pt_omega:
     model: pt
     params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
@@ -23,6 +26,7 @@ scenes:
     gdot: {logspace: [-2, -1, 4]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
     seed: 3
+    theory: {psi: 1.1, inv_alpha: 0.6, paper: {sigma_c: 0.34}}
   ham_cuspy:
     model: hamiltonian
     params: {potential: cuspy, L: 16}
@@ -30,6 +34,7 @@ scenes:
     sigma: [0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
     accuracy: {rel_err: 0.05, abs_err: 1.0e-3, t_max: 400.0, min_eff: 10}
     seed: 5
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.7142, beta: 1.5}}
   ham_smooth:
     model: hamiltonian
     params: {potential: smooth, L: 16}
@@ -37,6 +42,15 @@ scenes:
     sigma: [0.08, 0.1, 0.12, 0.15, 0.2, 0.25]
     accuracy: {rel_err: 0.05, abs_err: 1.0e-3, t_max: 400.0, min_eff: 10}
     seed: 8
+    theory:
+      psi: 1.3333333333333333
+      inv_alpha: 0.6666666666666666
+      paper:
+        sigma_c: 0.6535
+        beta: 2.0
+        johnson_samwer_log: {C0: 0.44, C: 1.70, C_prime: 27.47}
+        johnson_samwer_regularised: {C: 0.45, C_prime: 1.41, kappa: 0.375}
+        master_curve: {C: 0.61, C_prime: 2.0, kappa: 0.5}
   pt_tau:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.01}
@@ -56,3 +70,6 @@ figures:
   fig07_1pla2: {kind: flow_collapse, scenes: [pt_smooth], psi: 1.3333333333333333, inv_alpha: 0.6666666666666666}
   fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 1500}
   fig11_1pla1intermedia: {kind: flow_collapse, scenes: [pt_omega], psi: 1.1, inv_alpha: 0.6}
+  fig08_JS_form: {kind: js_form, scenes: [ham_smooth], gdot: [0.005, 0.01, 0.02, 0.04, 0.08]}
+  fig09_log23: {kind: master_curve, scenes: [pt_smooth, ham_smooth]}
+  fig12_collapse_pt_cuspy: {kind: collapse_quality, scenes: [pt_cuspy], grid: 9, bootstrap: 20, bootstrap_grid: 5}

@@ -13,6 +13,8 @@ scenes:
     accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
     fit_T0: {sigma_max: 0.66}
     seed: 1
+    # the theory's exponents (SPEC 1c; beta = psi / (1/alpha)) and the paper's values
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.7142, beta: 1.5}}
   ham_smooth:  # Fig. 2: Hamiltonian model, smooth (sinusoidal) potentials (paper: 256^2)
     model: hamiltonian
     params: {potential: smooth, L: 64, amplitude: 1.0, dt: 0.1}
@@ -21,6 +23,15 @@ scenes:
     accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
     fit_T0: {sigma_max: 0.15}
     seed: 2
+    theory:
+      psi: 1.3333333333333333
+      inv_alpha: 0.6666666666666666
+      paper:
+        sigma_c: 0.6535
+        beta: 2.0
+        johnson_samwer_log: {C0: 0.44, C: 1.70, C_prime: 27.47}
+        johnson_samwer_regularised: {C: 0.45, C_prime: 1.41, kappa: 0.375}
+        master_curve: {C: 0.61, C_prime: 2.0, kappa: 0.5}
   pt_cuspy:  # Fig. 6: PT, cuspy potential, H = 2/3
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
@@ -29,6 +40,7 @@ scenes:
     accuracy: {rel_err: 0.003, t_max: 1.0e+7}
     fit_T0: {gdot_max: 0.11}
     seed: 6
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}
   pt_smooth:  # Fig. 7: PT, smooth potential, H = 2/3
     model: pt
     params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
@@ -36,6 +48,8 @@ scenes:
     gdot: {logspace: [-2.5, -0.5, 5]}
     accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 3.0e+6}
     seed: 7
+    theory: {psi: 1.3333333333333333, inv_alpha: 0.6666666666666666,
+              paper: {sigma_c: 0.319, master_curve: {C: 0.18, C_prime: 4.5, kappa: 0.4}}}
   pt_omega:  # Fig. 11: PT, generic potential with omega = 3/2
     model: pt
     params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
@@ -43,6 +57,7 @@ scenes:
     gdot: {logspace: [-2.5, -0.5, 5]}
     accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 2.0e+6}
     seed: 11
+    theory: {psi: 1.1, inv_alpha: 0.6, paper: {sigma_c: 0.34}}
   pt_tau:  # Fig. 10: T = 0, a = 0 trajectories, slow and fast drive
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.01}
@@ -89,3 +104,40 @@ figures:
     psi: 1.1
     inv_alpha: 0.6
     caption: "Fig. 11: PT, generic potential omega = 3/2, H = 2/3; collapse with psi = 11/10, 1/alpha = 3/5"
+  fig08_JS_form:
+    kind: js_form
+    scenes: [ham_smooth]
+    gdot: [0.002, 0.004, 0.008, 0.016, 0.032]
+    caption: "Fig. 8: Hamiltonian, smooth potentials: sigma(T) at fixed gdot; Eqs. interpolacion, interpolacion_full"
+  fig09_log23:
+    kind: master_curve
+    scenes: [pt_smooth, ham_smooth]  # the EPM instantaneous scene joins as a third panel
+    caption: "Fig. 9: master curves [sigma(gdot, 0) - sigma(gdot, T)] / T^(1/alpha) against gdot / T^psi, theory's exponents"
+  # The free collapse fits, one figure per scene: the stress (strain-rate) window is the T = 0
+  # fit's; the PT smooth and omega fits leave out T = 0.1, a third of the smooth potential's
+  # zero-stress barrier (1/pi), where the flow curves keep no trace of sigma_c.
+  fig12_collapse_ham_cuspy:
+    kind: collapse_quality
+    scenes: [ham_cuspy]
+    sigma_max: 0.66
+    caption: "Free collapse fit, Hamiltonian model, cuspy potentials: the measure over (psi, 1/alpha) and the collapse at the fit"
+  fig13_collapse_ham_smooth:
+    kind: collapse_quality
+    scenes: [ham_smooth]
+    sigma_max: 0.15
+    caption: "Free collapse fit, Hamiltonian model, smooth potentials: the measure over (psi, 1/alpha) and the collapse at the fit"
+  fig14_collapse_pt_cuspy:
+    kind: collapse_quality
+    scenes: [pt_cuspy]
+    gdot_max: 0.11
+    caption: "Free collapse fit, PT, cuspy potential: the measure over (psi, 1/alpha) and the collapse at the fit"
+  fig15_collapse_pt_smooth:
+    kind: collapse_quality
+    scenes: [pt_smooth]
+    T_max: 0.03
+    caption: "Free collapse fit, PT, smooth potential: the measure over (psi, 1/alpha) and the collapse at the fit"
+  fig16_collapse_pt_omega:
+    kind: collapse_quality
+    scenes: [pt_omega]
+    T_max: 0.03
+    caption: "Free collapse fit, PT, omega = 3/2: the measure over (psi, 1/alpha) and the collapse at the fit"

@@ -12,6 +12,7 @@ scenes:
     accuracy: {rel_err: 0.005, abs_err: 1.0e-7, t_max: 1.0e+5, min_eff: 200}
     fit_T0: {sigma_max: 0.66}
     seed: 1
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.7142, beta: 1.5}}
   ham_smooth:
     model: hamiltonian
     params: {potential: smooth, L: 256, amplitude: 1.0, dt: 0.1}
@@ -20,6 +21,15 @@ scenes:
     accuracy: {rel_err: 0.005, abs_err: 1.0e-7, t_max: 1.0e+5, min_eff: 200}
     fit_T0: {sigma_max: 0.15}
     seed: 2
+    theory:
+      psi: 1.3333333333333333
+      inv_alpha: 0.6666666666666666
+      paper:
+        sigma_c: 0.6535
+        beta: 2.0
+        johnson_samwer_log: {C0: 0.44, C: 1.70, C_prime: 27.47}
+        johnson_samwer_regularised: {C: 0.45, C_prime: 1.41, kappa: 0.375}
+        master_curve: {C: 0.61, C_prime: 2.0, kappa: 0.5}
   pt_cuspy:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
@@ -28,6 +38,7 @@ scenes:
     accuracy: {rel_err: 0.001, t_max: 1.0e+10}
     fit_T0: {gdot_max: 0.11}
     seed: 6
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}
   pt_smooth:
     model: pt
     params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
@@ -36,6 +47,8 @@ scenes:
     accuracy: {rel_err: 0.005, abs_err: 0.001, t_max: 1.0e+10}
     fit_T0: {gdot_max: 0.35}
     seed: 7
+    theory: {psi: 1.3333333333333333, inv_alpha: 0.6666666666666666,
+              paper: {sigma_c: 0.319, master_curve: {C: 0.18, C_prime: 4.5, kappa: 0.4}}}
   pt_omega:
     model: pt
     params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
@@ -44,6 +57,7 @@ scenes:
     accuracy: {rel_err: 0.005, abs_err: 0.001, t_max: 1.0e+10}
     fit_T0: {gdot_max: 0.35}
     seed: 11
+    theory: {psi: 1.1, inv_alpha: 0.6, paper: {sigma_c: 0.34}}
   pt_tau:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.001}
@@ -63,3 +77,10 @@ figures:
   fig07_1pla2: {kind: flow_collapse, scenes: [pt_smooth], psi: 1.3333333333333333, inv_alpha: 0.6666666666666666}
   fig10_pt_tau: {kind: trajectory, scenes: [pt_tau], strain: 3.0, samples: 3000}
   fig11_1pla1intermedia: {kind: flow_collapse, scenes: [pt_omega], psi: 1.1, inv_alpha: 0.6}
+  fig08_JS_form: {kind: js_form, scenes: [ham_smooth], gdot: [0.002, 0.004, 0.008, 0.016, 0.032]}
+  fig09_log23: {kind: master_curve, scenes: [pt_smooth, ham_smooth]}
+  fig12_collapse_ham_cuspy: {kind: collapse_quality, scenes: [ham_cuspy], sigma_max: 0.66}
+  fig13_collapse_ham_smooth: {kind: collapse_quality, scenes: [ham_smooth], sigma_max: 0.15}
+  fig14_collapse_pt_cuspy: {kind: collapse_quality, scenes: [pt_cuspy], gdot_max: 0.11}
+  fig15_collapse_pt_smooth: {kind: collapse_quality, scenes: [pt_smooth], gdot_max: 0.35, T_max: 0.03}
+  fig16_collapse_pt_omega: {kind: collapse_quality, scenes: [pt_omega], gdot_max: 0.35, T_max: 0.03}

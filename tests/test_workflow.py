@@ -23,6 +23,9 @@ CI_FIGURES = [
     "fig07_1pla2",
     "fig10_pt_tau",
     "fig11_1pla1intermedia",
+    "fig08_JS_form",
+    "fig09_log23",
+    "fig12_collapse_pt_cuspy",
 ]
 
 
@@ -165,3 +168,38 @@ def test_cli_reproduces_a_workflow_point_bit_for_bit(ci_run, tmp_path):
     args = [a if not a.startswith("seed=") else "seed=99" for a in args]
     assert main(["simulate", "pt", *args, "--out", str(other)]) == 0
     assert pd.read_parquet(other).iloc[0]["sigma"] != theirs["sigma"]
+
+
+@pytest.mark.workflow
+def test_ci_run_summarises_every_theory_scene_and_the_analysis_fits(ci_run):
+    config = ycfg.validate(yaml.safe_load((ROOT / "config" / "ci.yaml").read_text()))
+    theory_scenes = sorted(s for s, spec in config["scenes"].items() if "theory" in spec)
+    summary = pd.read_parquet(ci_run / "summary.parquet")
+    exponents = summary[summary["table"] == "exponents"]
+    assert sorted(exponents["scene"]) == theory_scenes
+    assert exponents["beta_T0_err"].gt(0).all() and exponents["theory_beta"].notna().all()
+    collapse = exponents.set_index("scene").loc["pt_cuspy"]
+    assert collapse["psi_err"] > 0 and collapse["theory_psi"] == 0.75
+    fits = summary[summary["table"] == "constants"]
+    assert set(zip(fits["scene"], fits["fit"], strict=True)) == {
+        ("ham_smooth", "js_log"), ("ham_smooth", "js_regularised"), ("pt_smooth", "master_curve"),
+        ("ham_smooth", "master_curve"),
+    }  # fmt: skip
+    text = (ci_run / "summary.md").read_text()
+    assert all(f"| {scene}" in text for scene in theory_scenes) and "Eq. interpolacion_full" in text
+    landscape = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "collapse_landscape.parquet")
+    assert (landscape["part"] == "grid").sum() == 9 * 9 and (landscape["part"] == "bootstrap").sum() <= 20
+    fig9 = pd.read_parquet(ci_run / "figures" / "fig09_log23.parquet")
+    assert list(dict.fromkeys(fig9["scene"])) == ["pt_smooth", "ham_smooth"] and set(fig9["panel"]) == {"a", "b"}
+
+
+@pytest.mark.workflow
+def test_report_gathers_every_figure_with_its_caption(snakemake_exe, ci_run):
+    work = ci_run.parent
+    proc = snakemake(snakemake_exe, "--configfile", str(ROOT / "config" / "ci.yaml"), "--report", "report.html",
+                     cwd=work)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    html = (work / "report.html").read_text()
+    for fig in CI_FIGURES:
+        assert f"{fig}.png" in html, fig
+    assert "Kind <tt" in html and "summary.md" in html and "collapse_quality" in html

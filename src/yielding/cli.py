@@ -8,6 +8,7 @@ yielding check-config config/config.yaml
 import argparse
 import json
 import logging
+import os
 import re
 import sys
 
@@ -147,6 +148,59 @@ def cmd_fit_t0(args) -> None:
     write_parquet(pd.DataFrame([{**fit, "scene": args.scene, **provenance()}]), args.out)
 
 
+COLLAPSE_SELECTION = ("T_max", "sigma_min", "sigma_max", "gdot_min", "gdot_max", "min_snr")
+COLLAPSE_SEARCH = {"psi_range": "psi_range", "inv_alpha_range": "inv_alpha_range", "grid": "grid",
+                   "bootstrap": "n_boot", "bootstrap_grid": "boot_grid", "seed": "seed"}  # fmt: skip
+
+
+def cmd_fit_collapse(args) -> None:
+    from .analysis.collapse_fit import fit_collapse, select
+
+    settings = json.loads(args.settings)
+    selection = {k: settings[k] for k in COLLAPSE_SELECTION if k in settings}
+    search = {arg: settings[k] for k, arg in COLLAPSE_SEARCH.items() if k in settings}
+    theory = (args.theory_psi, args.theory_inv_alpha) if args.theory_psi else None
+    result, landscape = fit_collapse(select(pd.read_parquet(args.flowcurve), **selection), theory=theory, **search)
+    row = {**result, "selection": json.dumps(selection), "scene": args.scene, **provenance()}
+    write_parquet(pd.DataFrame([row]), args.out)
+    write_parquet(landscape.assign(scene=args.scene), args.landscape)
+
+
+def cmd_fit_master_curve(args) -> None:
+    from .analysis.master_curve import fit_master_curve, master_points
+
+    fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
+    points = master_points(pd.read_parquet(args.flowcurve), fit_T0, args.psi, args.inv_alpha)
+    fit = fit_master_curve(points["x"], points["y"], points["y_err"], args.inv_alpha)
+    row = {"fit": "master_curve", **fit, "psi": args.psi, "sigma_c": float(fit_T0["sigma_c"]), "scene": args.scene}
+    write_parquet(pd.DataFrame([{**row, **provenance()}]), args.out)
+
+
+def cmd_fit_johnson_samwer(args) -> None:
+    from .analysis.johnson_samwer import fit_js_log, fit_js_regularised, sigma_at_gdot
+
+    fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
+    points = sigma_at_gdot(pd.read_parquet(args.flowcurve), [float(g) for g in args.gdot.split(",")])
+    beta = args.psi / args.inv_alpha
+    rows = [
+        fit_js_log(points, float(fit_T0["sigma_c"]), args.psi, args.inv_alpha, beta),
+        fit_js_regularised(points, fit_T0, args.psi, args.inv_alpha),
+    ]
+    write_parquet(pd.DataFrame(rows).assign(gdot_levels=args.gdot, scene=args.scene, **provenance()), args.out)
+
+
+def cmd_summary(args) -> None:
+    from .analysis.summary import summary_markdown, summary_table
+
+    fits = read_parquets(args.fits) if args.fits else pd.DataFrame({"scene": [], "fit": []})
+    tables = summary_table(fits, json.loads(args.theory))
+    write_parquet(pd.concat(tables.values(), keys=tables.keys(), names=["table"]).reset_index(level=0), args.out)
+    text = summary_markdown(tables)
+    with open(args.markdown + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(args.markdown + ".tmp", args.markdown)
+
+
 def cmd_figure(args) -> None:
     from .figures import FIGURES
 
@@ -215,6 +269,38 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", default="")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_fit_t0)
+
+    p = sub.add_parser("fit-collapse", help="fit psi, 1/alpha and sigma_c to the T > 0 flow curves (collapse measure)")
+    p.add_argument("flowcurve")
+    p.add_argument("--settings", default="{}", help="a collapse_quality figure's config entry, as JSON")
+    p.add_argument("--theory-psi", type=float, default=None, help="theory's psi, to report the measure there")
+    p.add_argument("--theory-inv-alpha", type=float, default=None)
+    p.add_argument("--scene", default="")
+    p.add_argument("--out", required=True, help="Parquet of the fit (one row)")
+    p.add_argument("--landscape", required=True, help="Parquet of the measure on the grid and the bootstrap replicas")
+    p.set_defaults(func=cmd_fit_collapse)
+
+    for name, func, what in (
+        ("fit-master-curve", cmd_fit_master_curve, "fit y = [C^-1 ln(C'/x^kappa + 1)]^(1/alpha) to the master curve"),
+        ("fit-johnson-samwer", cmd_fit_johnson_samwer, "fit sigma(gdot, T) at fixed gdot by Eqs. interpolacion(_full)"),
+    ):
+        p = sub.add_parser(name, help=what)
+        p.add_argument("flowcurve")
+        p.add_argument("fit_t0", help="the scene's T = 0 fit (Parquet)")
+        p.add_argument("--psi", type=float, required=True)
+        p.add_argument("--inv-alpha", type=float, required=True)
+        if func is cmd_fit_johnson_samwer:
+            p.add_argument("--gdot", required=True, help="comma-separated strain rates at which sigma(T) is read off")
+        p.add_argument("--scene", default="")
+        p.add_argument("--out", required=True)
+        p.set_defaults(func=func)
+
+    p = sub.add_parser("summary", help="every scene's fitted exponents against the theory, as Parquet and Markdown")
+    p.add_argument("fits", nargs="*", help="fit tables (T0, collapse, master_curve, johnson_samwer)")
+    p.add_argument("--theory", required=True, help="JSON {scene: its config's theory entry}")
+    p.add_argument("--out", required=True, help="Parquet of the tables")
+    p.add_argument("--markdown", required=True, help="Markdown of the tables")
+    p.set_defaults(func=cmd_summary)
 
     p = sub.add_parser("figure", help="draw one figure (PDF, PNG and the Parquet of its numbers)")
     p.add_argument("name", help="figNN_LABEL")

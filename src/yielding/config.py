@@ -136,6 +136,43 @@ def check(config: dict) -> None:
                 raise ConfigError(
                     f"config key {where}: a trajectory figure draws a pt scene with temperatures [0], a = 0"
                 )
+    _check_analysis_figures(config)
+
+
+def _check_analysis_figures(config: dict) -> None:
+    """The scenes of the analysis figures have what their fits need; each fit has one figure."""
+    shown = {}
+    for fig, spec in config["figures"].items():
+        kind = spec["kind"]
+        for key in ("psi_range", "inv_alpha_range", "effective_beta"):
+            lo, hi = spec.get(key, (1, 2))
+            if not 0 < lo < hi:
+                raise ConfigError(f"config key figures.{fig}.{key} = {spec[key]!r}: needs 0 < low < high")
+        if (
+            kind == "flow_collapse"
+            and "effective_beta" in spec
+            and 0 not in config["scenes"][spec["scenes"][0]]["temperatures"]
+        ):
+            raise ConfigError(f"config key figures.{fig}.effective_beta: needs T = 0 in the scene's temperatures")
+        if kind not in ("collapse_quality", "js_form", "master_curve"):
+            continue
+        for i, name in enumerate(spec["scenes"]):
+            temps = config["scenes"][name]["temperatures"]
+            where = f"figures.{fig}.scenes[{i}] = {name!r}"
+            hot = sorted(T for T in temps if T > 0)
+            if kind == "collapse_quality" and len(hot) < 2:
+                raise ConfigError(
+                    f"config key {where}: a collapse fit needs 2 or more temperatures > 0, the scene has {temps}"
+                )
+            if kind != "collapse_quality" and (0 not in temps or not hot):
+                raise ConfigError(f"config key {where}: a {kind} figure needs T = 0 and T > 0, the scene has {temps}")
+            if kind != "collapse_quality" and "theory" not in config["scenes"][name]:
+                raise ConfigError(
+                    f"config key {where}: a {kind} figure scales with the scene's theory, and it has none"
+                )
+            if kind != "master_curve" and (kind, name) in shown:
+                raise ConfigError(f"config key {where}: figure {shown[kind, name]} already fits this scene ({kind})")
+            shown[kind, name] = fig
 
 
 @dataclass(frozen=True)

@@ -162,13 +162,109 @@ $defs:
         default: 0.0
         description: time at flow_sigma before an independent start is measured (0 starts from e = 0)
 
+  epm_params:
+    description: 2D elasto-plastic model with Arrhenius activation (SPEC 1b)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      L:
+        type: integer
+        minimum: 1
+        maximum: 8192
+        default: 64
+        description: linear size of the periodic L x L lattice
+      alpha:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 2.0
+        description: barrier exponent of the activation rate exp(-(sigmaY - sigma)^alpha / T)
+      events:
+        enum: [instantaneous, finite]
+        default: instantaneous
+        description: "plastic events: instantaneous (the whole stress released in one step) or finite (duration ~ Exp(tau_off))"
+      tau_off:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: mean duration of a finite event (events = finite only)
+      dt:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.05
+        description: time step (fixed-step integrator; the step an avalanche advances by)
+      integrator:
+        enum: [auto, fixed, event]
+        default: auto
+        description: "auto: event-driven for instantaneous events, fixed-step otherwise"
+      kappa:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: G_0 = -kappa, the mean-stress relaxation per unit plastic strain
+      kernel:
+        enum: [continuum, lattice]
+        default: continuum
+        description: "q^2 in the Eshelby kernel: continuum q^2, or lattice 2 - 2 cos q"
+      y_min:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: smallest threshold; thresholds are y_min + y_scale Exp(1)
+      y_scale:
+        type: number
+        minimum: 0
+        default: 0.1
+        description: scale of the exponential part of the thresholds
+
+  theory:
+    description: >
+      The theory's exponents for the scene (SPEC 1c; beta = psi / (1/alpha)) and the paper's values
+      where it gives them: the summary compares the fits with them, Figs. 8 and 9 scale with them.
+    type: object
+    additionalProperties: false
+    required: [psi, inv_alpha]
+    properties:
+      psi: {type: number, exclusiveMinimum: 0, description: exponent of T in gdot / T^psi}
+      inv_alpha: {type: number, exclusiveMinimum: 0, description: exponent of T in (sigma - sigma_c) / T^(1/alpha)}
+      paper:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the paper's values for this scene's figures
+        properties:
+          sigma_c: {type: number, description: critical stress the paper quotes}
+          beta: {type: number, exclusiveMinimum: 0, description: flow exponent the paper's T = 0 curve follows}
+          master_curve: {$ref: "#/$defs/paper_constants"}
+          johnson_samwer_log: {$ref: "#/$defs/paper_constants"}
+          johnson_samwer_regularised: {$ref: "#/$defs/paper_constants"}
+
+  paper_constants:
+    description: constants of a fit the paper quotes (C0 of Eq. sigma_de_T0; C, C', kappa)
+    type: object
+    additionalProperties: false
+    properties:
+      C0: {type: number}
+      C: {type: number, exclusiveMinimum: 0}
+      C_prime: {type: number, exclusiveMinimum: 0}
+      kappa: {type: number, exclusiveMinimum: 0}
+
+  range:
+    description: "[low, high], low < high"
+    type: array
+    prefixItems: [{type: number}, {type: number}]
+    minItems: 2
+    maxItems: 2
+
   scene:
     type: object
     additionalProperties: false
     required: [model, temperatures, seed]
     properties:
       model:
-        enum: [pt, hamiltonian]
+        enum: [pt, hamiltonian, epm]
         description: which model the scene runs
       params:
         type: object
@@ -205,12 +301,19 @@ $defs:
           gdot_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300}
           sigma_min: {type: number, default: -1.0e+300}
           sigma_max: {type: number, default: 1.0e+300}
+      theory: {$ref: "#/$defs/theory"}
     allOf:
       - if: {properties: {model: {const: pt}}}
         then:
           required: [gdot]
           properties:
             params: {$ref: "#/$defs/pt_params"}
+            protocol: {enum: [independent], default: independent}
+      - if: {properties: {model: {const: epm}}}
+        then:
+          required: [gdot]
+          properties:
+            params: {$ref: "#/$defs/epm_params"}
             protocol: {enum: [independent], default: independent}
       - if: {properties: {model: {const: hamiltonian}}}
         then:
@@ -224,10 +327,13 @@ $defs:
     required: [kind, scenes]
     properties:
       kind:
-        enum: [flow_collapse, trajectory]
+        enum: [flow_collapse, trajectory, collapse_quality, js_form, master_curve]
         description: >
           flow_collapse: flow curves and the thermal-rounding collapse of one scene;
-          trajectory: x(t) and w(t) of a Prandtl-Tomlinson scene at T = 0, a = 0
+          trajectory: x(t) and w(t) of a Prandtl-Tomlinson scene at T = 0, a = 0;
+          collapse_quality: the free collapse fit of one scene, its measure over (psi, 1/alpha);
+          js_form: sigma against T at fixed strain rates with the Johnson-Samwer fits (Fig. 8);
+          master_curve: the master curves of the scenes, a panel each, with their fits (Fig. 9)
       scenes:
         type: array
         minItems: 1
@@ -257,6 +363,11 @@ $defs:
               items: {enum: [lin, log, collapse]}
               default: [log, collapse]
               description: "flow curves on linear (lin) or log gdot (log) axes, and the collapse"
+            effective_beta:
+              $ref: "#/$defs/range"
+              description: >
+                [low, high] of sigma - sigma_c: an inset collapse with beta fitted to the T = 0
+                points in that range, alpha kept and psi = beta / alpha (Fig. 4)
       - if: {properties: {kind: {const: trajectory}}}
         then:
           additionalProperties: false
@@ -274,3 +385,49 @@ $defs:
               minimum: 10
               default: 2000
               description: points recorded along each trajectory
+      - if: {properties: {kind: {const: collapse_quality}}}
+        then:
+          additionalProperties: false
+          properties:
+            kind: {}
+            caption: {}
+            scenes: {maxItems: 1}
+            T_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300, description: highest temperature fitted}
+            sigma_min: {type: number, default: -1.0e+300, description: smallest stress fitted}
+            sigma_max: {type: number, default: 1.0e+300, description: largest stress fitted}
+            gdot_min: {type: number, minimum: 0, default: 0.0, description: smallest strain rate fitted}
+            gdot_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300, description: largest strain rate fitted}
+            min_snr:
+              type: number
+              minimum: 0
+              default: 3.0
+              description: a measured gdot enters when it exceeds this many error bars (its log is taken)
+            psi_range: {$ref: "#/$defs/range", default: [0.25, 2.5], description: psi searched}
+            inv_alpha_range: {$ref: "#/$defs/range", default: [0.2, 1.0], description: 1/alpha searched}
+            grid: {type: integer, minimum: 3, maximum: 200, default: 25, description: nodes per axis of the landscape}
+            bootstrap: {type: integer, minimum: 10, default: 200, description: bootstrap replicas}
+            bootstrap_grid:
+              type: integer
+              minimum: 3
+              maximum: 200
+              default: 9
+              description: nodes per axis of each replica's global search
+            seed: {type: integer, minimum: 0, default: 0, description: seed of the bootstrap's random stream}
+      - if: {properties: {kind: {const: js_form}}}
+        then:
+          additionalProperties: false
+          required: [gdot]
+          properties:
+            kind: {}
+            caption: {}
+            scenes: {maxItems: 1}
+            gdot:
+              $ref: "#/$defs/grid"
+              description: strain rates at which sigma(T) is read off the flow curves
+      - if: {properties: {kind: {const: master_curve}}}
+        then:
+          additionalProperties: false
+          properties:
+            kind: {}
+            caption: {}
+            scenes: {}

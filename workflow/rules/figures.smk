@@ -1,12 +1,19 @@
 # Each figure from its cached tables: restyling a plot reruns no simulation.
 
 
+report: "../report/workflow.rst"
+
+
 rule figure:
     input:
-        figure_inputs,
+        figure_files,
     output:
         pdf=f"{RESULTS}/figures/{{fig}}.pdf",
-        png=f"{RESULTS}/figures/{{fig}}.png",
+        png=report(
+            f"{RESULTS}/figures/{{fig}}.png",
+            caption="../report/figure.rst",
+            category="Figures",
+        ),
         numbers=f"{RESULTS}/figures/{{fig}}.parquet",
     log:
         f"{RESULTS}/logs/figure/{{fig}}.log",
@@ -14,5 +21,6 @@ rule figure:
         "../envs/yielding.yaml"
     params:
         spec=lambda w: json.dumps(figure_spec(w.fig)),
+        caption=figure_caption,
     shell:
         "python -m yielding figure {wildcards.fig} {input} --spec {params.spec:q} --out {output.pdf} 2> {log}"

@@ -1,10 +1,15 @@
-"""The T = 0 flow-curve fit ``gdot = A (sigma - sigma_c)^beta`` near sigma_c."""
+"""The T = 0 flow-curve fit ``gdot = A (sigma - sigma_c)^beta`` near sigma_c: its fit-range rule,
+its bootstrap uncertainties, and the effective beta over a stated range of sigma - sigma_c."""
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import curve_fit
+
+from .least_squares import bootstrap, half_width, weighted_fit
 
 MIN_POINTS = 4
+P_MIN = 0.05  # a run of points is described by the power law when its chi2 p-value reaches this
+N_BOOT = 400
+SEED = 0
 
 
 def sigma_of_gdot(gdot, sigma_c, beta, log_A):
@@ -32,55 +37,139 @@ def _initial_guess(sigma, gdot, w):
     return best[1:]
 
 
+def _data(rows: pd.DataFrame):
+    """(measured name, imposed values, measured values, their errors) of flow-curve rows."""
+    measured = rows["observable"].iloc[0]
+    imposed = "gdot" if measured == "sigma" else "sigma"
+    value = rows[measured].to_numpy(float)
+    err = np.maximum(rows[f"{measured}_err"].to_numpy(float), 1e-12 * np.abs(value))
+    return measured, rows[imposed].to_numpy(float), value, err
+
+
+def _fit_power_law(rows: pd.DataFrame):
+    """The weighted fit of ``rows``, its model, abscissa, errors and bounds."""
+    measured, x, value, err = _data(rows)
+    sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
+    model = sigma_of_gdot if measured == "sigma" else gdot_of_sigma
+    # an imposed sigma must stay above sigma_c (gdot_of_sigma is 0 below); a measured one may not
+    top = float(sigma.min()) if measured == "gdot" else np.inf
+    bounds = ([-np.inf, 0.2, -np.inf], [top, 20.0, np.inf])
+    p0 = _initial_guess(sigma, gdot, 1.0 / err)
+    p0 = (min(p0[0], float(sigma.min()) - 1e-9), *p0[1:])
+    return weighted_fit(model, x, value, err, p0, bounds), model, x, err, bounds
+
+
+def _choose_run(rows: pd.DataFrame, p_min: float):
+    """The fit-range rule: the run of candidates from the lowest (in order of the imposed variable,
+    nearest sigma_c, where the power law is asymptotic) up to the highest that keeps the fit's
+    chi2 p-value >= p_min, of MIN_POINTS at least; if no run reaches p_min, the one with the
+    largest p-value. Returns (fit, run, rule)."""
+    best = None
+    for length in range(len(rows), MIN_POINTS - 1, -1):
+        run = rows.iloc[:length]
+        try:
+            fitted = _fit_power_law(run)
+        except (RuntimeError, ValueError):
+            continue
+        if fitted[0].p_value >= p_min:
+            return fitted, run, f"longest run from the lowest point with p >= {p_min:g}"
+        if best is None or fitted[0].p_value > best[0][0].p_value:
+            best = (fitted, run)
+    if best is None:
+        raise ValueError(f"T = 0 fit: no run of {MIN_POINTS} or more points could be fitted")
+    return (*best, f"largest p (no run from the lowest point reaches p >= {p_min:g})")
+
+
 def fit_t0(
     table: pd.DataFrame,
     gdot_min: float = 0.0,
     gdot_max: float = np.inf,
     sigma_min: float = -np.inf,
     sigma_max: float = np.inf,
+    p_min: float = P_MIN,
+    n_boot: int = N_BOOT,
+    seed: int = SEED,
 ) -> dict:
-    """Weighted least-squares fit of the flowing T = 0 points (gdot > 0) with
-    ``gdot_min <= gdot <= gdot_max`` and ``sigma_min <= sigma <= sigma_max``.
+    """Weighted least-squares fit of ``gdot = A (sigma - sigma_c)^beta`` to flowing T = 0 points.
 
-    The measured variable (``sigma`` at imposed ``gdot``, or ``gdot`` at imposed ``sigma``)
-    carries the error bars. Uncertainties are the square roots of the covariance diagonal
-    for the stated error bars (``absolute_sigma``); ``chi2_dof`` says how well they fit.
+    Candidates: gdot > 0, ``gdot_min <= gdot <= gdot_max``, ``sigma_min <= sigma <= sigma_max``;
+    the points fitted are the run :func:`_choose_run` picks among them. The measured variable
+    (``sigma`` at imposed ``gdot``, or ``gdot`` at imposed ``sigma``) carries the error bars.
+    ``*_err``: curvature errors for the stated error bars; ``*_boot_err``: half the central
+    68 % range of ``n_boot`` refits of data drawn from the fit with the error bars times the
+    Birge factor ``max(1, sqrt(chi2/dof))``.
     """
     g, s = table["gdot"], table["sigma"]
     keep = (table["T"] == 0) & (g > 0) & (g >= gdot_min) & (g <= gdot_max) & (s >= sigma_min) & (s <= sigma_max)
-    rows = table[keep]
-    if len(rows) < MIN_POINTS:
+    candidates = table[keep]
+    if len(candidates) < MIN_POINTS:
         raise ValueError(
-            f"T = 0 fit: {len(rows)} flowing points with {gdot_min:g} <= gdot <= {gdot_max:g} and "
+            f"T = 0 fit: {len(candidates)} flowing points with {gdot_min:g} <= gdot <= {gdot_max:g} and "
             f"{sigma_min:g} <= sigma <= {sigma_max:g}; at least {MIN_POINTS} needed"
         )
-    measured = rows["observable"].iloc[0]
+    measured = candidates["observable"].iloc[0]
+    candidates = candidates.sort_values("gdot" if measured == "sigma" else "sigma")
+    (fit, model, x, err, bounds), rows, rule = _choose_run(candidates, p_min)
+    samples = bootstrap(model, x, err, fit, n_boot, np.random.default_rng(seed), bounds)
+    samples[:, 2] = np.exp(samples[:, 2])
+    boot_err = half_width(samples)
+    A = float(np.exp(fit.params[2]))
     sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
-    value = rows[measured].to_numpy(float)
-    err = np.maximum(rows[f"{measured}_err"].to_numpy(float), 1e-12 * np.abs(value))
-    p0 = _initial_guess(sigma, gdot, 1.0 / err)
-    f, x = (sigma_of_gdot, gdot) if measured == "sigma" else (gdot_of_sigma, sigma)
-    bounds = ([-np.inf, 0.2, -np.inf], [float(sigma.min()), 20.0, np.inf])
-    p0 = (min(p0[0], float(sigma.min()) - 1e-9), *p0[1:])
-    popt, pcov = curve_fit(f, x, value, p0=p0, sigma=err, absolute_sigma=True, bounds=bounds, maxfev=20000)
-    perr = np.sqrt(np.diag(pcov))
-    chi2 = float(np.sum(((f(x, *popt) - value) / err) ** 2))
-    dof = len(rows) - 3
-    A = float(np.exp(popt[2]))
     return {
-        "sigma_c": float(popt[0]),
-        "sigma_c_err": float(perr[0]),
-        "beta": float(popt[1]),
-        "beta_err": float(perr[1]),
+        "fit": "T0",
+        "sigma_c": float(fit.params[0]),
+        "sigma_c_err": float(fit.errors[0]),
+        "sigma_c_boot_err": float(boot_err[0]),
+        "beta": float(fit.params[1]),
+        "beta_err": float(fit.errors[1]),
+        "beta_boot_err": float(boot_err[1]),
         "A": A,
-        "A_err": A * float(perr[2]),
-        "chi2": chi2,
-        "dof": dof,
-        "chi2_dof": chi2 / dof,
+        "A_err": A * float(fit.errors[2]),
+        "A_boot_err": float(boot_err[2]),
+        "chi2": fit.chi2,
+        "dof": fit.dof,
+        "chi2_dof": fit.chi2 / fit.dof,
+        "p_value": fit.p_value,
+        "error_scale": fit.scale,
         "n_points": len(rows),
+        "n_candidates": len(candidates),
+        "range_rule": rule,
+        "p_min": p_min,
+        "n_boot": n_boot,
         "gdot_min": float(gdot.min()),
         "gdot_max": float(gdot.max()),
         "sigma_min": float(sigma.min()),
         "sigma_max": float(sigma.max()),
         "measured": measured,
+    }
+
+
+def effective_beta(table: pd.DataFrame, sigma_c: float, dsigma_min: float, dsigma_max: float) -> dict:
+    """beta of ``gdot = A (sigma - sigma_c)^beta`` with sigma_c held fixed, fitted to the flowing
+    T = 0 points with ``dsigma_min <= sigma - sigma_c <= dsigma_max`` (the effective exponent of
+    Fig. 4's inset); errors are Birge-scaled curvature errors."""
+    ds = table["sigma"] - sigma_c
+    rows = table[(table["T"] == 0) & (table["gdot"] > 0) & (ds >= dsigma_min) & (ds <= dsigma_max)]
+    if len(rows) < 3:
+        raise ValueError(
+            f"effective beta: {len(rows)} flowing T = 0 points with {dsigma_min:g} <= sigma - sigma_c <= "
+            f"{dsigma_max:g} (sigma_c = {sigma_c:g}); at least 3 needed"
+        )
+    measured, x, value, err = _data(rows)
+    slope, intercept = np.polyfit(np.log(rows["sigma"] - sigma_c), np.log(rows["gdot"]), 1)
+    full = sigma_of_gdot if measured == "sigma" else gdot_of_sigma
+
+    def model(x, beta, log_A):
+        return full(x, sigma_c, beta, log_A)
+
+    fit = weighted_fit(model, x, value, err, (slope, intercept), ([0.2, -np.inf], [20.0, np.inf]))
+    return {
+        "beta_eff": float(fit.params[0]),
+        "beta_eff_err": float(fit.errors[0] * fit.scale),
+        "A": float(np.exp(fit.params[1])),
+        "chi2_dof": fit.chi2 / fit.dof if fit.dof else float("nan"),
+        "n_points": len(rows),
+        "dsigma_min": dsigma_min,
+        "dsigma_max": dsigma_max,
+        "sigma_c": sigma_c,
     }

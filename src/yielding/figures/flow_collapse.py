@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.collapse import collapse
-from ..analysis.fits import sigma_of_gdot
+from ..analysis.fits import effective_beta, sigma_of_gdot
 from .output import save, temperature_colors
 
 TITLES = {"lin": "flow curves", "log": "flow curves, log-lin", "collapse": "collapse"}
@@ -53,10 +53,37 @@ def _flow_panel(ax, table, fit, sigma_c, colors, log: bool) -> list[pd.DataFrame
     return numbers
 
 
+def _collapse_panel(ax, table, sigma_c, psi, inv_alpha, colors, fontsize=10) -> pd.DataFrame:
+    """gdot / T^psi against (sigma - sigma_c) / T^(1/alpha) of the flowing T > 0 points."""
+    scaled = collapse(table[table["gdot"] > 0], sigma_c, psi, inv_alpha)
+    for T, rows in scaled.groupby("T"):
+        ax.errorbar(rows["x"], rows["y"], xerr=rows["x_err"], yerr=rows["y_err"], fmt="o", ms=4, color=colors[T],
+                    label=f"T = {T:g}")  # fmt: skip
+    ax.set_yscale("log")
+    ax.axvline(0.0, color="gray", ls=":", lw=1)
+    ax.set_xlabel(rf"$(\sigma - \sigma_c) / T^{{{inv_alpha:.4g}}}$", fontsize=fontsize)
+    ax.set_ylabel(rf"$\dot\gamma / T^{{{psi:.4g}}}$", fontsize=fontsize)
+    return scaled
+
+
+def _effective_beta_inset(ax, table, sigma_c, inv_alpha, dsigma, colors) -> pd.DataFrame:
+    """Inset: the collapse with beta fitted over ``dsigma`` = [low, high] of sigma - sigma_c at T = 0,
+    alpha kept and ``psi = beta / alpha`` (Fig. 4)."""
+    eff = effective_beta(table, sigma_c, *dsigma)
+    psi = eff["beta_eff"] * inv_alpha
+    inset = ax.inset_axes([0.55, 0.08, 0.42, 0.42])
+    scaled = _collapse_panel(inset, table, sigma_c, psi, inv_alpha, colors, fontsize=6)
+    inset.tick_params(labelsize=6)
+    inset.set_title(rf"$\beta_{{eff}}$ = {eff['beta_eff']:.3g} ± {eff['beta_eff_err']:.2g} over "
+                    f"[{dsigma[0]:g}, {dsigma[1]:g}]", fontsize=6)  # fmt: skip
+    return scaled.assign(kind="collapse_effective_beta", beta_eff=eff["beta_eff"], psi=psi)
+
+
 def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     """Panels named by ``spec["panels"]``: gdot against sigma on linear (``lin``) or
     log (``log``) axes, one curve per T with the T = 0 fit, and ``collapse``:
-    ``gdot / T^psi`` against ``(sigma - sigma_c) / T^(1/alpha)`` with the figure's exponents.
+    ``gdot / T^psi`` against ``(sigma - sigma_c) / T^(1/alpha)`` with the figure's exponents, and
+    with ``effective_beta``, an inset at the effective beta of the T = 0 points (Fig. 4).
 
     ``inputs``: the scene's flow-curve table, then (optionally) its T = 0 fit.
     """
@@ -70,23 +97,15 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     numbers = []
     for label, (ax, panel) in zip("abc", zip(axes[0], panels, strict=True), strict=False):
         if panel == "collapse":
-            scaled = collapse(table[table["gdot"] > 0], sigma_c, psi, inv_alpha)
-            for T, rows in scaled.groupby("T"):
-                ax.errorbar(
-                    rows["x"], rows["y"], xerr=rows["x_err"], yerr=rows["y_err"], fmt="o", ms=4, color=colors[T],
-                    label=f"T = {T:g}",
-                )  # fmt: skip
-            ax.set_yscale("log")
-            ax.axvline(0.0, color="gray", ls=":", lw=1)
-            ax.set_xlabel(rf"$(\sigma - \sigma_c) / T^{{{inv_alpha:.4g}}}$")
-            ax.set_ylabel(rf"$\dot\gamma / T^{{{psi:.4g}}}$")
+            parts = [_collapse_panel(ax, table, sigma_c, psi, inv_alpha, colors)]
             ax.legend(fontsize=7)
             title = rf"collapse, $\psi$ = {psi:.4g}, $1/\alpha$ = {inv_alpha:.4g}, $\sigma_c$ = {sigma_c:.4f}"
-            parts = [scaled]
+            if "effective_beta" in spec:
+                parts.append(_effective_beta_inset(ax, table, sigma_c, inv_alpha, spec["effective_beta"], colors))
         else:
             parts = _flow_panel(ax, table, fit, sigma_c, colors, log=panel == "log")
             title = TITLES[panel]
         ax.set_title(f"({label}) {title}", fontsize=9)
-        numbers += [p.assign(panel=label, kind=panel) for p in parts]
+        numbers += [p.assign(panel=label, kind=p.get("kind", panel)) for p in parts]
     fig.suptitle(spec.get("caption", name), fontsize=9)
     save(fig, pd.concat(numbers, ignore_index=True).assign(figure=name, sigma_c=sigma_c), pdf)

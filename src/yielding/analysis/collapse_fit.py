@@ -1,0 +1,294 @@
+"""Free fit of the thermal-rounding exponents: the (psi, 1/alpha, sigma_c) that minimise the
+Houdayer-Hartmann measure of the collapse ``gdot = T^psi G((sigma - sigma_c) / T^(1/alpha))``,
+with bootstrap uncertainties.
+
+The collapse is measured in the variables in which the data are a function: the abscissa
+``u`` comes from the imposed variable (exact), the ordinate ``v`` from the measured one
+(with its error bar). Imposed gdot (``pt``): ``u = ln(gdot / T^psi)``,
+``v = (sigma - sigma_c) / T^(1/alpha)``. Imposed sigma (``hamiltonian``):
+``u = (sigma - sigma_c) / T^(1/alpha)``, ``v = ln(gdot / T^psi)``.
+"""
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import pandas as pd
+from numba import njit
+from scipy.optimize import minimize, minimize_scalar
+
+from .least_squares import half_width
+
+MIN_TEMPERATURES = 2
+MIN_PER_CURVE = 2
+MIN_POINTS = 6
+OVERLAP_FRACTION = 0.5  # at least this fraction of the points must lie inside another curve's range
+PENALTY = 1e12
+
+
+@dataclass(frozen=True)
+class Curves:
+    """Flow-curve points at T > 0, sorted by T then by the imposed variable."""
+
+    T: np.ndarray
+    imposed: np.ndarray
+    measured: np.ndarray
+    err: np.ndarray
+    measured_name: str  # "sigma" (gdot imposed) or "gdot" (sigma imposed)
+
+    @property
+    def sigma(self) -> np.ndarray:
+        return self.measured if self.measured_name == "sigma" else self.imposed
+
+    @property
+    def gdot(self) -> np.ndarray:
+        return self.imposed if self.measured_name == "sigma" else self.measured
+
+    @cached_property
+    def starts(self) -> np.ndarray:
+        """Index of each curve's first point, and the number of points."""
+        return np.flatnonzero(np.r_[True, np.diff(self.T) != 0, True])
+
+    def resampled(self, rng: np.random.Generator, scale: float) -> "Curves":
+        """The same points with the measured values redrawn within ``scale`` times their error
+        bars (gdot in ln gdot, where its error is ``err / gdot``)."""
+        z = scale * rng.standard_normal(len(self.T))
+        if self.measured_name == "sigma":
+            measured = self.measured + self.err * z
+        else:
+            measured = self.measured * np.exp(self.err / self.measured * z)
+        return Curves(self.T, self.imposed, measured, self.err, self.measured_name)
+
+
+def selected_rows(
+    table: pd.DataFrame,
+    T_max: float = np.inf,
+    sigma_min: float = -np.inf,
+    sigma_max: float = np.inf,
+    gdot_min: float = 0.0,
+    gdot_max: float = np.inf,
+    min_snr: float = 3.0,
+) -> pd.DataFrame:
+    """The flow-curve rows a collapse fit uses: ``0 < T <= T_max``, sigma and gdot inside their
+    bounds, a measured gdot at least ``min_snr`` times its error (its logarithm is taken), on
+    curves of 2 or more such points. Refuses data that cannot constrain the fit: fewer than 2
+    such curves, or fewer than 6 points."""
+    g, s = table["gdot"], table["sigma"]
+    keep = (table["T"] > 0) & (table["T"] <= T_max) & (g > 0) & (g >= gdot_min) & (g <= gdot_max)
+    keep &= (s >= sigma_min) & (s <= sigma_max)
+    if table["observable"].iloc[0] == "gdot":
+        keep &= g >= min_snr * table["gdot_err"]
+    rows = table[keep]
+    counts = rows.groupby("T").size()
+    rows = rows[rows["T"].isin(counts.index[counts >= MIN_PER_CURVE])]
+    if rows["T"].nunique() < MIN_TEMPERATURES:
+        raise ValueError(
+            f"collapse fit: needs flow curves at {MIN_TEMPERATURES} or more temperatures T > 0 with "
+            f"{MIN_PER_CURVE} or more points each; the selection (T <= {T_max:g}, {sigma_min:g} <= sigma <= "
+            f"{sigma_max:g}, {gdot_min:g} <= gdot <= {gdot_max:g}) has points per T {counts.to_dict()}"
+        )
+    if len(rows) < MIN_POINTS:
+        raise ValueError(f"collapse fit: {len(rows)} points selected; at least {MIN_POINTS} needed")
+    return rows
+
+
+def select(table: pd.DataFrame, **selection) -> Curves:
+    """The :class:`Curves` of :func:`selected_rows` (same keywords)."""
+    rows = selected_rows(table, **selection)
+    measured = rows["observable"].iloc[0]
+    imposed = "gdot" if measured == "sigma" else "sigma"
+    rows = rows.sort_values(["T", imposed])
+    return Curves(
+        rows["T"].to_numpy(float),
+        rows[imposed].to_numpy(float),
+        rows[measured].to_numpy(float),
+        rows[f"{measured}_err"].to_numpy(float),
+        measured,
+    )
+
+
+def scaling_variables(c: Curves, psi: float, inv_alpha: float, sigma_c: float):
+    """x = (sigma - sigma_c) / T^(1/alpha), y = gdot / T^psi"""
+    return (c.sigma - sigma_c) / c.T**inv_alpha, c.gdot / c.T**psi
+
+
+@njit(cache=True)
+def _quality(T, imposed, measured, err, sigma_measured, starts, psi, inv_alpha, sigma_c, n_min):
+    """Houdayer-Hartmann ``S = (1/n) sum_i (v_i - V_i)^2 / (dv_i^2 + dV_i^2)`` and ``n``.
+
+    (u, v, dv) as in the module docstring. The sum runs over the ``n`` points ``i`` that lie
+    inside the range of at least one other curve (curve k is ``starts[k]:starts[k + 1]``, ``u``
+    increasing along it). Each such curve gives a value at ``u_i``, the parabola through its
+    bracketing pair and the next point nearer ``u_i`` (the line, on a two-point curve), with the
+    variance of that weighted sum of its points; ``V_i`` is their inverse-variance mean and
+    ``dV_i^2`` its variance. S is about 1 for a collapse within the error bars; ``PENALTY``
+    where fewer than ``n_min`` points overlap. (The original measure's straight line through
+    the bracketing points errs by O(h^2) on a grid of spacing h, which favours exponents at
+    which the curves' grids align; the parabola errs by O(h^3).)
+    """
+    tx, ty = T**inv_alpha, T**psi
+    if sigma_measured:
+        u, v, dv = np.log(imposed / ty), (measured - sigma_c) / tx, err / tx
+    else:
+        u, v, dv = (imposed - sigma_c) / tx, np.log(measured / ty), err / measured
+    total, n = 0.0, 0
+    for i in range(len(u)):
+        weight = mean = 0.0
+        for k in range(len(starts) - 1):
+            a, b = starts[k], starts[k + 1]
+            if a <= i < b or u[i] < u[a] or u[i] >= u[b - 1]:
+                continue
+            lo, hi = a, b - 1
+            while hi - lo > 1:
+                mid = (lo + hi) // 2
+                if u[mid] <= u[i]:
+                    lo = mid
+                else:
+                    hi = mid
+            if b - a == 2:
+                t = (u[i] - u[lo]) / (u[hi] - u[lo])
+                value = (1 - t) * v[lo] + t * v[hi]
+                var = (1 - t) ** 2 * dv[lo] ** 2 + t**2 * dv[hi] ** 2
+            else:
+                if lo == a or (hi < b - 1 and u[hi + 1] - u[i] < u[i] - u[lo - 1]):
+                    m0, m1, m2 = lo, hi, hi + 1
+                else:
+                    m0, m1, m2 = lo - 1, lo, hi
+                l0 = (u[i] - u[m1]) * (u[i] - u[m2]) / ((u[m0] - u[m1]) * (u[m0] - u[m2]))
+                l1 = (u[i] - u[m0]) * (u[i] - u[m2]) / ((u[m1] - u[m0]) * (u[m1] - u[m2]))
+                l2 = (u[i] - u[m0]) * (u[i] - u[m1]) / ((u[m2] - u[m0]) * (u[m2] - u[m1]))
+                value = l0 * v[m0] + l1 * v[m1] + l2 * v[m2]
+                var = (l0 * dv[m0]) ** 2 + (l1 * dv[m1]) ** 2 + (l2 * dv[m2]) ** 2
+            weight += 1.0 / var
+            mean += value / var
+        if weight > 0.0:
+            total += (v[i] - mean / weight) ** 2 / (dv[i] ** 2 + 1.0 / weight)
+            n += 1
+    if n < n_min or n == 0:
+        return PENALTY, n
+    return total / n, n
+
+
+def measure(c: Curves, psi: float, inv_alpha: float, sigma_c: float, n_min: int = 0) -> tuple[float, int]:
+    """The collapse measure S of :func:`_quality` at these exponents, and the points it counts."""
+    return _quality(c.T, c.imposed, c.measured, c.err, c.measured_name == "sigma", c.starts,
+                    float(psi), float(inv_alpha), float(sigma_c), int(n_min))  # fmt: skip
+
+
+def _objective(c: Curves, n_min: int):
+    """S as a function of (psi, 1/alpha, sigma_c)."""
+
+    def S(p):
+        return measure(c, *p, n_min)[0]
+
+    return S
+
+
+def _best_sigma_c(S, psi, inv_alpha, bounds, scan: int = 21):
+    """min over sigma_c of S(psi, inv_alpha, sigma_c): a scan, then Brent's method around its best."""
+    grid = np.linspace(*bounds, scan)
+    values = [S((psi, inv_alpha, sc)) for sc in grid]
+    k = int(np.argmin(values))
+    if values[k] >= PENALTY:
+        return grid[k], PENALTY
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, scan - 1)]
+    res = minimize_scalar(lambda sc: S((psi, inv_alpha, sc)), bounds=(lo, hi), method="bounded")
+    return (res.x, res.fun) if res.fun < values[k] else (grid[k], values[k])
+
+
+def _landscape(S, bounds, grid: int) -> pd.DataFrame:
+    """``min_sigma_c S`` on a ``grid x grid`` mesh of (psi, 1/alpha)."""
+    nodes = []
+    for psi in np.linspace(*bounds[0], grid):
+        for inv_alpha in np.linspace(*bounds[1], grid):
+            nodes.append((psi, inv_alpha, *_best_sigma_c(S, psi, inv_alpha, bounds[2])))
+    return pd.DataFrame(nodes, columns=["psi", "inv_alpha", "sigma_c", "S"])
+
+
+def _global_min(S, bounds, grid: int):
+    """The landscape, and Nelder-Mead from its best node: (landscape, best (psi, 1/alpha, sigma_c), S there)."""
+    land = _landscape(S, bounds, grid)
+    start = land.loc[land["S"].idxmin(), ["psi", "inv_alpha", "sigma_c"]].to_numpy(float)
+    steps = 0.05 * np.array([hi - lo for lo, hi in bounds])
+    simplex = np.clip(np.vstack([start, start + np.diag(steps)]), *np.transpose(bounds))
+    res = minimize(S, start, method="Nelder-Mead", bounds=bounds,
+                   options={"initial_simplex": simplex, "xatol": 1e-5, "fatol": 1e-6, "maxfev": 3000})  # fmt: skip
+    return land, res.x, float(res.fun)
+
+
+def fit_collapse(
+    c: Curves,
+    psi_range=(0.25, 2.5),
+    inv_alpha_range=(0.2, 1.0),
+    grid: int = 25,
+    n_boot: int = 200,
+    boot_grid: int = 9,
+    seed: int = 0,
+    theory: tuple[float, float] | None = None,
+) -> tuple[dict, pd.DataFrame]:
+    """Minimise S over psi in ``psi_range``, 1/alpha in ``inv_alpha_range`` and sigma_c in the
+    selected points' sigma range: the landscape ``min_sigma_c S`` on a ``grid x grid`` mesh, then
+    Nelder-Mead from its best node. A parameter point counts only where at least half the points
+    lie inside another curve's range; where none does, the fit is refused.
+
+    Uncertainties: half the central 68 % range of ``n_boot`` replicas, each the same global search
+    (on a ``boot_grid`` mesh) over the points redrawn within their error bars times
+    ``sqrt(max(1, S_min))``. Returns the result (a dict) and a long table of the landscape
+    (``part = grid``) and the replicas (``part = bootstrap``).
+    """
+    n_min = max(3, int(np.ceil(OVERLAP_FRACTION * len(c.T))))
+    bounds = [tuple(psi_range), tuple(inv_alpha_range), (float(c.sigma.min()), float(c.sigma.max()))]
+    land, best, S_min = _global_min(_objective(c, n_min), bounds, grid)
+    if S_min >= PENALTY:
+        raise ValueError(
+            f"collapse fit: the scaled ranges of the curves do not overlap (fewer than {n_min} of "
+            f"{len(c.T)} points inside another curve's range) anywhere in psi in {list(psi_range)}, "
+            f"1/alpha in {list(inv_alpha_range)}, sigma_c in {list(bounds[2])}"
+        )
+    scale = float(np.sqrt(max(1.0, S_min)))
+    rng = np.random.default_rng(seed)
+    reps = []
+    for _ in range(n_boot):
+        _, p, value = _global_min(_objective(c.resampled(rng, scale), n_min), bounds, boot_grid)
+        reps.append((*p, value))
+    boot = pd.DataFrame(reps, columns=["psi", "inv_alpha", "sigma_c", "S"])
+    boot = boot[boot["S"] < PENALTY].assign(beta=lambda b: b["psi"] / b["inv_alpha"])
+    names = ["psi", "inv_alpha", "sigma_c", "beta"]
+    err = dict(zip(names, half_width(boot[names].to_numpy()), strict=True))
+    x, y = scaling_variables(c, *best)
+    result = {
+        "fit": "collapse",
+        "psi": best[0],
+        "psi_err": err["psi"],
+        "inv_alpha": best[1],
+        "inv_alpha_err": err["inv_alpha"],
+        "sigma_c": best[2],
+        "sigma_c_err": err["sigma_c"],
+        "beta": best[0] / best[1],
+        "beta_err": err["beta"],
+        "psi_inv_alpha_corr": float(np.corrcoef(boot["psi"], boot["inv_alpha"])[0, 1]),
+        "S_min": S_min,
+        "error_scale": scale,
+        "at_bound": bool(any(np.isclose(best[k], bounds[k][j]) for k in range(2) for j in range(2))),
+        "n_points": len(c.T),
+        "n_overlap": measure(c, *best)[1],
+        "n_temperatures": len(c.starts) - 1,
+        "T_min": float(c.T.min()),
+        "T_max": float(c.T.max()),
+        "x_min": float(x.min()),
+        "x_max": float(x.max()),
+        "y_min": float(y.min()),
+        "y_max": float(y.max()),
+        "n_boot": len(boot),
+        "measured": c.measured_name,
+    }
+    if theory is not None:
+        sigma_c, value = _best_sigma_c(_objective(c, n_min), *theory, bounds[2])
+        result.update(
+            theory_psi=theory[0],
+            theory_inv_alpha=theory[1],
+            theory_sigma_c=sigma_c,
+            theory_S=value if value < PENALTY else float("nan"),
+        )
+    table = pd.concat([land.assign(part="grid"), boot.assign(part="bootstrap")], ignore_index=True)
+    return result, table

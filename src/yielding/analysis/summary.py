@@ -1,0 +1,167 @@
+"""The results summary: every scene's fitted sigma_c, beta, psi and 1/alpha against the theory
+and the paper, and the constants of the master-curve and Johnson-Samwer fits."""
+
+import numpy as np
+import pandas as pd
+
+Z_MAX = 2.0  # theory lies inside our uncertainty when |fit - theory| <= Z_MAX standard errors (95 %)
+D2_MAX = 6.18  # the same for (psi, 1/alpha) together: 95 % region of a 2-dimensional normal law
+JS_FORMS = {"js_log": ("Eq. interpolacion", ["C0", "C", "C_prime"]),
+            "js_regularised": ("Eq. interpolacion_full", ["C", "C_prime", "kappa"])}  # fmt: skip
+NAMES = {"C0": "C0", "C": "C", "C_prime": "C'", "kappa": "kappa"}
+PAPER_KEYS = {"js_log": "johnson_samwer_log", "js_regularised": "johnson_samwer_regularised"}
+
+
+def pull(value, err, truth):
+    """z = (value - truth) / err"""
+    return (value - truth) / err
+
+
+def _row(fits: pd.DataFrame, scene: str, fit: str) -> pd.Series | None:
+    rows = fits[(fits["scene"] == scene) & (fits["fit"] == fit)]
+    return rows.iloc[-1] if len(rows) else None
+
+
+def _d2(c: pd.Series, psi: float, inv_alpha: float) -> float:
+    """Mahalanobis distance^2 of the theory's (psi, 1/alpha) from the collapse fit, with the
+    bootstrap's errors and correlation."""
+    d = np.array([c["psi"] - psi, c["inv_alpha"] - inv_alpha])
+    e, r = np.array([c["psi_err"], c["inv_alpha_err"]]), c["psi_inv_alpha_corr"]
+    cov = np.outer(e, e) * np.array([[1.0, r], [r, 1.0]])
+    if not np.linalg.det(cov) > 0:
+        return float("nan")  # no spread: the replicas all sat at one point (a corner of the box)
+    return float(d @ np.linalg.solve(cov, d))
+
+
+def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
+    """One row per scene of ``theory``: the T = 0 fit (bootstrap errors), the collapse fit, the
+    theory (``beta = psi / (1/alpha)``, alpha beta = psi), the paper, and the pulls ``*_z``."""
+    out = []
+    for scene, th in theory.items():
+        beta_th = th["psi"] / th["inv_alpha"]
+        row = {"scene": scene, "theory_psi": th["psi"], "theory_inv_alpha": th["inv_alpha"], "theory_beta": beta_th,
+               "paper_sigma_c": th.get("paper", {}).get("sigma_c", np.nan),
+               "paper_beta": th.get("paper", {}).get("beta", np.nan)}  # fmt: skip
+        t0 = _row(fits, scene, "T0")
+        if t0 is not None:
+            row.update(sigma_c_T0=t0["sigma_c"], sigma_c_T0_err=t0["sigma_c_boot_err"], beta_T0=t0["beta"],
+                       beta_T0_err=t0["beta_boot_err"], T0_chi2_dof=t0["chi2_dof"], T0_n_points=t0["n_points"],
+                       beta_T0_z=pull(t0["beta"], t0["beta_boot_err"], beta_th))  # fmt: skip
+        c = _row(fits, scene, "collapse")
+        if c is not None:
+            free = not c["at_bound"]  # a fit at the edge of its box constrains nothing: no pull
+            for key, truth in (("psi", th["psi"]), ("inv_alpha", th["inv_alpha"]), ("beta", beta_th)):
+                z = pull(c[key], c[f"{key}_err"], truth) if free else np.nan
+                row.update({key: c[key], f"{key}_err": c[f"{key}_err"], f"{key}_z": z})
+            row.update(sigma_c_collapse=c["sigma_c"], sigma_c_collapse_err=c["sigma_c_err"], S_min=c["S_min"],
+                       theory_S=c.get("theory_S", np.nan), collapse_at_bound=bool(c["at_bound"]),
+                       theory_d2=_d2(c, th["psi"], th["inv_alpha"]))  # fmt: skip
+        out.append(row)
+    table = pd.DataFrame(out)
+    for z in [k for k in table.columns if k.endswith("_z")]:
+        table[z.removesuffix("_z") + "_consistent"] = table[z].abs() <= Z_MAX
+    if "theory_d2" in table:
+        table["psi_inv_alpha_consistent"] = table["theory_d2"] <= D2_MAX
+    return table
+
+
+def constants(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
+    """The master-curve and Johnson-Samwer fits: one row per scene and form, with the paper's
+    constants (``paper_*``) where the scene's theory entry gives them."""
+    out = []
+    forms = {"master_curve": ("master curve, Eq. interpolacion_adimensional", ["C", "C_prime", "kappa"]), **JS_FORMS}
+    for (scene, fit), rows in fits[fits["fit"].isin(list(forms))].groupby(["scene", "fit"], sort=False):
+        r = rows.iloc[-1]
+        label, keys = forms[fit]
+        paper = theory.get(scene, {}).get("paper", {}).get(PAPER_KEYS.get(fit, fit), {})
+        row = {"scene": scene, "fit": fit, "form": label}
+        for k in keys:
+            row.update({k: r[k], f"{k}_err": r[f"{k}_err"], f"paper_{k}": paper.get(k, np.nan)})
+        row.update(chi2_dof=r["chi2"] / r["dof"] if r["dof"] > 0 else np.nan, n_points=r["n_points"],
+                   at_bound=bool(r.get("at_bound", False)))  # fmt: skip
+        out.append(row)
+    return pd.DataFrame(out)
+
+
+def summary_table(fits: pd.DataFrame, theory: dict) -> dict[str, pd.DataFrame]:
+    """{"exponents": :func:`exponents`, "constants": :func:`constants`}"""
+    return {"exponents": exponents(fits, theory), "constants": constants(fits, theory)}
+
+
+def _pm(value, err, digits: int = 3) -> str:
+    if not np.isfinite(value):
+        return ""
+    return f"{value:.{digits}g} ± {err:.2g}" if np.isfinite(err) else f"{value:.{digits}g}"
+
+
+def _verdict(table: pd.DataFrame, key: str) -> pd.Series:
+    """yes/no (z = ...); "box edge" for a collapse fit at the edge of its box; "" where not fitted."""
+
+    def one(r):
+        flag = r.get("collapse_at_bound")
+        if key != "beta_T0" and isinstance(flag, bool | np.bool_) and flag:
+            return "box edge"
+        z = r.get(f"{key}_z", np.nan)
+        return "" if not np.isfinite(z) else f"{'yes' if r[f'{key}_consistent'] else 'no'} (z = {z:+.1f})"
+
+    return table.apply(one, axis=1)
+
+
+def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
+    """The summary as Markdown: the exponents' table, then the constants'."""
+    e = tables["exponents"]
+    nan = pd.Series(np.nan, index=e.index)
+
+    def pm(key, digits=3):
+        return [_pm(v, d, digits) for v, d in zip(e.get(key, nan), e.get(f"{key}_err", nan), strict=True)]
+
+    shown = pd.DataFrame({
+        "scene": e["scene"],
+        "sigma_c (T = 0 fit)": pm("sigma_c_T0", 4),
+        "beta (T = 0 fit)": pm("beta_T0"),
+        "sigma_c (collapse)": pm("sigma_c_collapse", 4),
+        "psi": pm("psi"),
+        "1/alpha": pm("inv_alpha"),
+        "beta = psi alpha": pm("beta"),
+        "S_min (theory)": [f"{s:.3g} ({t:.3g})" if np.isfinite(s) else "" for s, t in
+                           zip(e.get("S_min", nan), e.get("theory_S", nan), strict=True)],
+        "theory beta, psi, 1/alpha": [f"{b:.4g}, {p:.4g}, {a:.4g}" for b, p, a in
+                                      zip(e["theory_beta"], e["theory_psi"], e["theory_inv_alpha"], strict=True)],
+        "paper sigma_c, beta": [", ".join(f"{v:.4g}" if np.isfinite(v) else "-" for v in pair)
+                                for pair in zip(e["paper_sigma_c"], e["paper_beta"], strict=True)],
+        "beta (T = 0) fits theory": _verdict(e, "beta_T0"),
+        "psi fits theory": _verdict(e, "psi"),
+        "1/alpha fits theory": _verdict(e, "inv_alpha"),
+    })  # fmt: skip
+    lines = [
+        "# Summary: fitted exponents against the theory",
+        "",
+        "Uncertainties are one standard error (bootstrap: half the central 68 % range). The T = 0 fit is",
+        "`gdot = A (sigma - sigma_c)^beta`; the collapse fit is the free (psi, 1/alpha, sigma_c) of the",
+        "Houdayer-Hartmann measure S, with parabolic interpolation (about 1 for a collapse within the",
+        "error bars; in brackets, S at the theory's exponents). Theory fits when it lies within",
+        f"{Z_MAX:g} standard errors, z = (fit - theory) / error;",
+        "the theory's beta is psi / (1/alpha).",
+        "",
+        shown.to_markdown(index=False),
+        "",
+    ]
+    if "collapse_at_bound" in e and e["collapse_at_bound"].fillna(False).astype(bool).any():
+        flagged = ", ".join(e.loc[e["collapse_at_bound"].fillna(False).astype(bool), "scene"])
+        lines += [f"Collapse fits with psi or 1/alpha at the edge of the searched box (box edge: the data "
+                  f"do not constrain them there, and no pull is given): {flagged}.", ""]  # fmt: skip
+    c = tables["constants"]
+    if len(c):
+        rows = []
+        for _, r in c.iterrows():
+            keys = [k for k in ("C0", "C", "C_prime", "kappa") if k in r and np.isfinite(r[k])]
+            rows.append({
+                "scene": r["scene"], "form": r["form"],
+                "constants": ", ".join(f"{NAMES[k]} = {_pm(r[k], r[f'{k}_err'])}" for k in keys)
+                + (" (at a bound)" if r["at_bound"] else ""),
+                "paper": ", ".join(f"{NAMES[k]} = {r[f'paper_{k}']:.4g}" for k in keys if np.isfinite(r[f"paper_{k}"])),
+                "chi2/dof": f"{r['chi2_dof']:.3g}", "points": int(r["n_points"]),
+            })  # fmt: skip
+        lines += ["## Master-curve and Johnson-Samwer constants", "",
+                  pd.DataFrame(rows).to_markdown(index=False), ""]  # fmt: skip
+    return "\n".join(lines)

@@ -1,0 +1,67 @@
+"""The analysis figures and theory entries are checked before any job, with the key and the value."""
+
+import pytest
+import test_config
+from test_config import mutated
+
+from yielding import config as ycfg
+
+BAD = {
+    "collapse of one temperature": (
+        (("figures", "fig13_collapse"), {"kind": "collapse_quality", "scenes": ["pt_smooth"]}),
+        ["figures.fig13_collapse.scenes[0] = 'pt_smooth'", "2 or more temperatures > 0"],
+    ),
+    "two collapse fits of one scene": (
+        (("figures", "fig13_collapse"), {"kind": "collapse_quality", "scenes": ["pt_cuspy"]}),
+        ["fig13_collapse", "fig12_collapse_pt_cuspy already fits this scene"],
+    ),
+    "inverted search box": (
+        (("figures", "fig12_collapse_pt_cuspy", "psi_range"), [2.0, 1.0]),
+        ["figures.fig12_collapse_pt_cuspy.psi_range = [2.0, 1.0]", "0 < low < high"],
+    ),
+    "unknown collapse key": (
+        (("figures", "fig12_collapse_pt_cuspy", "window"), 3),
+        ["figures.fig12_collapse_pt_cuspy", "window"],
+    ),
+    "master curve of a scene without theory": (
+        (("scenes", "pt_smooth", "theory"), None),
+        ["figures.fig09_log23.scenes[0] = 'pt_smooth'", "has none"],
+    ),
+    "master curve of a scene without T > 0": (
+        (("figures", "fig09_log23", "scenes"), ["pt_tau"]),
+        ["fig09_log23.scenes[0] = 'pt_tau'", "needs T = 0 and T > 0"],
+    ),
+    "js form without strain rates": ((("figures", "fig08_JS_form", "gdot"), None), ["figures.fig08_JS_form", "gdot"]),
+    "theory without psi": ((("scenes", "pt_cuspy", "theory", "psi"), None), ["scenes.pt_cuspy.theory", "psi"]),
+    "negative theory exponent": (
+        (("scenes", "pt_cuspy", "theory", "inv_alpha"), -0.5),
+        ["scenes.pt_cuspy.theory.inv_alpha = -0.5"],
+    ),
+    "unknown paper value": (
+        (("scenes", "pt_cuspy", "theory", "paper", "tau"), 1.0),
+        ["scenes.pt_cuspy.theory.paper", "tau"],
+    ),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_analysis_config_is_refused_with_key_and_value(case, monkeypatch):
+    """test_config's check of a bad config, on these cases."""
+    monkeypatch.setitem(test_config.BAD, case, BAD[case])
+    test_config.test_bad_config_is_refused_with_key_and_value(case)
+
+
+def test_effective_beta_needs_the_scenes_T0_curve():
+    config = mutated(("figures", "fig11_1pla1intermedia", "effective_beta"), [1.0e-4, 5.0e-3])
+    assert ycfg.validate(config)["figures"]["fig11_1pla1intermedia"]["effective_beta"] == [1.0e-4, 5.0e-3]
+    config["scenes"]["pt_omega"]["temperatures"] = [0.01, 0.03]
+    config["figures"]["fig11_1pla1intermedia"]["sigma_c"] = 0.3
+    with pytest.raises(ycfg.ConfigError, match=r"figures.fig11_1pla1intermedia.effective_beta: needs T = 0"):
+        ycfg.validate(config)
+
+
+def test_theory_and_analysis_defaults_are_filled_in():
+    config = ycfg.validate(mutated(("scenes", "pt_omega", "theory"), {"psi": 1.1, "inv_alpha": 0.6}))
+    assert config["scenes"]["pt_omega"]["theory"]["paper"] == {}
+    fig = config["figures"]["fig12_collapse_pt_cuspy"]
+    assert fig["psi_range"] == [0.25, 2.5] and fig["min_snr"] == 3.0 and fig["bootstrap"] == 20

@@ -1,0 +1,86 @@
+"""The free collapse fit: the Houdayer-Hartmann measure, recovery of known exponents from curves
+that collapse exactly, bootstrap errors that cover the truth, and refusal of data that cannot
+constrain it."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from synthetic import collapsing_curves, coverage_band, flow_table
+
+from yielding.analysis.collapse_fit import fit_collapse, measure, select
+
+PT_LIKE = {"psi": 0.75, "inv_alpha": 0.5, "sigma_c": 0.55, "measured": "sigma"}
+HAM_LIKE = {"psi": 4 / 3, "inv_alpha": 2 / 3, "sigma_c": 0.1, "measured": "gdot"}
+SMALL = {"grid": 7, "n_boot": 20, "boot_grid": 5}
+
+
+def _truth(case):
+    return case["psi"], case["inv_alpha"], case["sigma_c"]
+
+
+@pytest.mark.parametrize("case", [PT_LIKE, HAM_LIKE], ids=["gdot imposed", "sigma imposed"])
+def test_measure_is_near_one_at_the_truth_and_large_away_from_it(case):
+    curves = select(collapsing_curves(np.random.default_rng(1), n=40, **case))
+    psi, inv_alpha, sigma_c = _truth(case)
+    at_truth, n = measure(curves, psi, inv_alpha, sigma_c)
+    assert 0.3 < at_truth < 2.0 and n > 0.8 * len(curves.T)
+    assert measure(curves, psi * 1.3, inv_alpha, sigma_c)[0] > 10 * at_truth
+    assert measure(curves, psi, inv_alpha * 1.3, sigma_c)[0] > 10 * at_truth
+
+
+@pytest.mark.parametrize("case", [PT_LIKE, HAM_LIKE], ids=["gdot imposed", "sigma imposed"])
+def test_fit_recovers_known_exponents_and_sigma_c(case):
+    curves = select(collapsing_curves(np.random.default_rng(2), n=24, **case))
+    fit, table = fit_collapse(curves, grid=9, n_boot=30, boot_grid=7, theory=(case["psi"], case["inv_alpha"]))
+    for key, truth in zip(("psi", "inv_alpha", "sigma_c"), _truth(case), strict=True):
+        assert abs(fit[key] - truth) < 4 * fit[f"{key}_err"], (key, fit[key], fit[f"{key}_err"])
+    assert fit["psi_err"] < 0.1 * case["psi"] and not fit["at_bound"]
+    assert fit["beta"] == pytest.approx(fit["psi"] / fit["inv_alpha"])
+    assert fit["theory_S"] < 3 * max(fit["S_min"], 1.0)
+    assert set(table["part"]) == {"grid", "bootstrap"} and (table["part"] == "grid").sum() == 81
+
+
+def test_bootstrap_errors_cover_the_truth_at_the_stated_rate():
+    """psi's and 1/alpha's 1-standard-error intervals hold the truth 68 % of the time; the two are
+    correlated, so the band is that of one interval a data set."""
+    rng = np.random.default_rng(3)
+    hits = []
+    for seed in range(30):
+        fit, _ = fit_collapse(select(collapsing_curves(rng, n=12, **PT_LIKE)), seed=seed, **SMALL)
+        hits += [abs(fit[k] - PT_LIKE[k]) <= fit[f"{k}_err"] for k in ("psi", "inv_alpha")]
+    lo, hi = coverage_band(len(hits) // 2)
+    assert lo <= np.mean(hits) <= hi, np.mean(hits)
+
+
+def test_a_box_that_excludes_the_truth_is_flagged():
+    curves = select(collapsing_curves(np.random.default_rng(4), n=12, **PT_LIKE))
+    fit, _ = fit_collapse(curves, psi_range=(0.25, 0.5), **SMALL)
+    assert fit["at_bound"] and fit["psi"] == pytest.approx(0.5)
+
+
+def test_refuses_a_single_temperature():
+    table = collapsing_curves(np.random.default_rng(5), temps=(0.003,), **PT_LIKE)
+    with pytest.raises(ValueError, match=r"needs flow curves at 2 or more temperatures T > 0 .* \{0.003: 16\}"):
+        select(table)
+
+
+def test_refuses_too_few_points():
+    table = collapsing_curves(np.random.default_rng(6), n=2, **PT_LIKE)
+    with pytest.raises(ValueError, match="collapse fit: 4 points selected; at least 6 needed"):
+        select(table.iloc[:5])  # 2, 2 and 1 points: the curve of 1 cannot bracket anything
+
+
+def test_refuses_curves_whose_scaled_ranges_never_overlap():
+    """Strain rates 1e-6 at T = 0.01 and 1 at T = 0.02: gdot / T^psi overlap only at psi = 20."""
+    parts = [flow_table(T, np.geomspace(g, 2 * g, 4), 0.5 + 0.01 * np.arange(4), "sigma", 0.001)
+             for T, g in ((0.01, 1e-6), (0.02, 1.0))]  # fmt: skip
+    curves = select(pd.concat(parts, ignore_index=True))
+    with pytest.raises(ValueError, match=r"scaled ranges of the curves do not overlap .* psi in \[0.25, 2.5\]"):
+        fit_collapse(curves, **SMALL)
+
+
+def test_noise_level_points_of_a_measured_gdot_are_left_out():
+    table = collapsing_curves(np.random.default_rng(7), **HAM_LIKE)
+    table.loc[0, "gdot_err"] = table.loc[0, "gdot"]  # signal to noise 1
+    assert len(select(table).T) == len(table) - 1
+    assert len(select(table, min_snr=0.5).T) == len(table)

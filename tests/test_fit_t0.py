@@ -1,0 +1,88 @@
+"""The T = 0 fit gdot = A (sigma - sigma_c)^beta: it recovers known parameters, its bootstrap
+errors cover the truth at the stated rate, its range rule drops what is not a power law, and
+the effective beta over a stated range of sigma - sigma_c is right."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from synthetic import coverage_band, flow_table, power_law_T0
+
+from yielding.analysis.fits import effective_beta, fit_t0
+
+TRUE = {"sigma_c": 0.5, "beta": 1.5, "A": 2.0}
+
+
+@pytest.mark.parametrize("measured", ["sigma", "gdot"])
+def test_fit_recovers_known_parameters(measured):
+    table = power_law_T0(np.random.default_rng(1), measured=measured, rel_err=0.003)
+    fit = fit_t0(table, n_boot=100)
+    for key, truth in TRUE.items():
+        assert abs(fit[key] - truth) < 4 * fit[f"{key}_boot_err"], (key, fit[key], fit[f"{key}_boot_err"])
+    assert fit["beta_boot_err"] < 0.1
+    assert fit["n_points"] == fit["n_candidates"] == 10 and fit["measured"] == measured
+
+
+def test_bootstrap_errors_cover_the_truth_at_the_stated_rate():
+    """68 % of the 1-standard-error intervals of sigma_c and beta hold the truth, over many data sets."""
+    rng = np.random.default_rng(2)
+    hits = []
+    for seed in range(50):
+        fit = fit_t0(power_law_T0(rng, rel_err=0.01), n_boot=50, seed=seed)
+        hits += [abs(fit[k] - TRUE[k]) <= fit[f"{k}_boot_err"] for k in ("sigma_c", "beta")]
+    lo, hi = coverage_band(len(hits) // 2)  # sigma_c and beta of one data set are correlated
+    assert lo <= np.mean(hits) <= hi, np.mean(hits)
+
+
+def test_range_rule_leaves_out_the_points_past_the_power_law():
+    """Points bent away from the power law at large gdot fail the chi2 test; the run from the
+    lowest gdot up stops before them, and says so."""
+    rng = np.random.default_rng(3)
+    table = power_law_T0(rng, rel_err=0.002, n=12)
+    bend = table["gdot"] > 0.02
+    table.loc[bend, "sigma"] += 0.3 * (table.loc[bend, "gdot"] - 0.02)
+    fit = fit_t0(table, n_boot=50)
+    assert fit["n_candidates"] == 12 and fit["n_points"] < 12
+    assert fit["gdot_min"] == table["gdot"].min() and fit["gdot_max"] <= 0.03
+    assert "p >= 0.05" in fit["range_rule"] and fit["p_min"] == 0.05
+    assert abs(fit["beta"] - TRUE["beta"]) < 4 * fit["beta_boot_err"]
+
+
+def test_fit_refuses_too_few_points():
+    table = power_law_T0(np.random.default_rng(4), n=3)
+    with pytest.raises(ValueError, match="3 flowing points .* at least 4 needed"):
+        fit_t0(table)
+
+
+def _effective(rng, beta=1.42, sigma_c=0.8, n=12):
+    ds = np.geomspace(1e-4, 1e-2, n)
+    gdot = 0.5 * ds**beta
+    err = 0.02 * gdot
+    return flow_table(0.0, gdot + err * rng.standard_normal(n), sigma_c + ds, "gdot", err)
+
+
+def test_effective_beta_recovers_the_exponent_over_its_range_and_covers_it():
+    """Fig. 4's inset: beta over sigma - sigma_c up to 5e-3 (of 1e-4 to 1e-2) with sigma_c held fixed."""
+    rng = np.random.default_rng(5)
+    one = effective_beta(_effective(rng), 0.8, 5e-5, 5e-3)
+    assert one["n_points"] == 10 and one["dsigma_max"] == 5e-3
+    assert abs(one["beta_eff"] - 1.42) < 4 * one["beta_eff_err"] < 0.05
+    hits = []
+    for _ in range(200):
+        eff = effective_beta(_effective(rng), 0.8, 5e-5, 5e-3)
+        hits.append(abs(eff["beta_eff"] - 1.42) <= eff["beta_eff_err"])
+    lo, hi = coverage_band(len(hits))
+    assert lo <= np.mean(hits) <= hi, np.mean(hits)
+
+
+def test_effective_beta_refuses_a_range_with_too_few_points():
+    table = _effective(np.random.default_rng(6))
+    with pytest.raises(ValueError, match=r"effective beta: 1 flowing T = 0 points with 0.001 <= sigma - sigma_c"):
+        effective_beta(table, 0.8, 1e-3, 1.6e-3)
+
+
+def test_arrested_and_hot_points_never_enter():
+    table = power_law_T0(np.random.default_rng(7), measured="gdot", rel_err=0.003)
+    extra = pd.DataFrame({"T": [0.0, 0.01], "gdot": [0.0, 5.0], "sigma": [0.4, 0.6], "observable": "gdot",
+                          "gdot_err": [0.0, 0.01]})  # fmt: skip
+    fit = fit_t0(pd.concat([table, extra], ignore_index=True), n_boot=20)
+    assert fit["n_candidates"] == 10

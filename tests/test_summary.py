@@ -1,0 +1,47 @@
+"""The summary: fitted values against the theory with pulls and verdicts, and its Markdown."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from yielding.analysis.summary import summary_markdown, summary_table
+
+THEORY = {
+    "near": {"psi": 0.75, "inv_alpha": 0.5, "paper": {"sigma_c": 0.7142, "beta": 1.5,
+                                                      "master_curve": {"C": 0.61, "kappa": 0.5}}},
+    "bare": {"psi": 4 / 3, "inv_alpha": 2 / 3},
+}  # fmt: skip
+FITS = pd.DataFrame(
+    [
+        {"scene": "near", "fit": "T0", "sigma_c": 0.54, "sigma_c_boot_err": 0.001, "beta": 1.45, "beta_boot_err": 0.05,
+         "chi2_dof": 1.2, "n_points": 6},
+        {"scene": "near", "fit": "collapse", "psi": 0.70, "psi_err": 0.01, "inv_alpha": 0.49, "inv_alpha_err": 0.02,
+         "beta": 0.70 / 0.49, "beta_err": 0.1, "sigma_c": 0.545, "sigma_c_err": 0.002, "psi_inv_alpha_corr": 0.0,
+         "S_min": 1.3, "theory_S": 40.0, "at_bound": False},
+        {"scene": "near", "fit": "master_curve", "C": 0.7, "C_err": 0.1, "C_prime": 2.5, "C_prime_err": 0.5,
+         "kappa": 0.45, "kappa_err": 0.05, "chi2": 20.0, "dof": 10, "n_points": 13},
+    ]
+)  # fmt: skip
+
+
+def test_pulls_and_verdicts():
+    e = summary_table(FITS, THEORY)["exponents"].set_index("scene")
+    assert e.loc["near", "beta_T0_z"] == pytest.approx(-1.0) and e.loc["near", "beta_T0_consistent"]
+    assert e.loc["near", "psi_z"] == pytest.approx(-5.0) and not e.loc["near", "psi_consistent"]
+    assert e.loc["near", "inv_alpha_consistent"]
+    assert e.loc["near", "theory_d2"] == pytest.approx(25.0 + 0.25) and not e.loc["near", "psi_inv_alpha_consistent"]
+    assert e.loc["bare", "theory_beta"] == pytest.approx(2.0) and np.isnan(e.loc["bare", "psi"])
+    assert e.loc["near", "paper_sigma_c"] == 0.7142 and np.isnan(e.loc["bare", "paper_beta"])
+
+
+def test_constants_carry_the_papers_values_where_given():
+    c = summary_table(FITS, THEORY)["constants"].iloc[0]
+    assert c["C"] == 0.7 and c["paper_C"] == 0.61 and np.isnan(c["paper_C_prime"]) and c["chi2_dof"] == 2.0
+
+
+def test_markdown_shows_every_scene_with_its_verdicts():
+    text = summary_markdown(summary_table(FITS, THEORY))
+    row = next(line for line in text.splitlines() if line.startswith("| near"))
+    assert "1.45 ± 0.05" in row and "yes (z = -1.0)" in row and "no (z = -5.0)" in row and "0.7142, 1.5" in row
+    assert any(line.startswith("| bare") for line in text.splitlines())
+    assert "C = 0.7 ± 0.1" in text and "C = 0.61, kappa = 0.5" in text and "C' = 2.5 ± 0.5" in text

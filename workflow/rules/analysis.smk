@@ -1,0 +1,118 @@
+# Helpers of the analysis rules (fits, figures, summary): which fits a figure draws and with
+# which settings, the report's captions, and what the summary gathers.
+
+
+# The fit tables each analysis figure draws, after its scene's flow curve; the fits take their
+# settings from the figure that shows them (config.check allows one figure per scene and fit).
+FIGURE_FITS = {
+    "collapse_quality": ["collapse", "collapse_landscape"],
+    "js_form": ["T0", "johnson_samwer"],
+    "master_curve": ["T0", "master_curve"],
+}
+
+
+def scene_fits(kind, scene):
+    """The fit tables of one scene that a figure of this kind draws."""
+    return [f"{RESULTS}/fits/{scene}/{name}.parquet" for name in FIGURE_FITS[kind]]
+
+
+def analysis_inputs(spec):
+    """Flow curve and fit tables of each scene of an analysis figure, scene by scene."""
+    return [
+        path
+        for scene in spec["scenes"]
+        for path in [f"{RESULTS}/flowcurves/{scene}.parquet"]
+        + scene_fits(spec["kind"], scene)
+    ]
+
+
+def analysis_figure(kind, scene):
+    """The figure of this kind that shows the scene."""
+    for spec in config["figures"].values():
+        if spec["kind"] == kind and scene in spec["scenes"]:
+            return spec
+    raise WorkflowError(
+        f"no {kind} figure shows scene {scene!r}, so its fit has no settings"
+    )
+
+
+def figure_settings(spec):
+    """A figure's own settings: its config entry but for kind, scenes and caption."""
+    return {k: v for k, v in spec.items() if k not in ("kind", "scenes", "caption")}
+
+
+def fit_settings(wildcards):
+    return json.dumps(
+        figure_settings(analysis_figure("collapse_quality", wildcards.scene))
+    )
+
+
+def theory_args(wildcards, prefix=""):
+    """--psi=... --inv-alpha=... from the scene's theory entry ('' if it has none)."""
+    theory = config["scenes"][wildcards.scene].get("theory")
+    if theory is None:
+        return ""
+    return (
+        f"--{prefix}psi={theory['psi']!r} --{prefix}inv-alpha={theory['inv_alpha']!r}"
+    )
+
+
+def js_levels(wildcards):
+    levels = ycfg.grid_values(analysis_figure("js_form", wildcards.scene)["gdot"])
+    return ",".join(repr(g) for g in levels)
+
+
+def figure_files(wildcards):
+    """The tables a figure draws: an analysis figure's fits, or its scene's flow curve and T = 0 fit."""
+    spec = figure_spec(wildcards.fig)
+    if spec["kind"] in FIGURE_FITS:
+        return analysis_inputs(spec)
+    return figure_inputs(wildcards)
+
+
+# What each kind of figure shows: the schema's description of `kind`, one "kind: what" per clause.
+KINDS = dict(
+    part.strip().split(": ", 1)
+    for part in ycfg.load_schema()["$defs"]["figure"]["properties"]["kind"][
+        "description"
+    ].split(";")
+)
+
+
+def figure_caption(wildcards):
+    """The report's caption: the figure's own, what its kind shows, its scenes and settings."""
+    spec = figure_spec(wildcards.fig)
+    scenes = [
+        f"``{name}`` ({config['scenes'][name]['model']}, "
+        f"{json.dumps(config['scenes'][name]['params'])}, T = {config['scenes'][name]['temperatures']})"
+        for name in spec["scenes"]
+    ]
+    return (
+        f"{spec.get('caption', wildcards.fig)}\n\n"
+        f"Kind ``{spec['kind']}``: {KINDS[spec['kind']]}. Scenes: {'; '.join(scenes)}. "
+        f"Settings: ``{json.dumps(figure_settings(spec))}``."
+    )
+
+
+def summary_fits(wildcards):
+    """The T = 0 fits of the scenes with a theory entry, and every analysis figure's fits."""
+    t0 = [
+        f"{RESULTS}/fits/{scene}/T0.parquet"
+        for scene, spec in config["scenes"].items()
+        if "theory" in spec and 0 in spec["temperatures"]
+    ]
+    shown = [
+        path
+        for spec in config["figures"].values()
+        if spec["kind"] in FIGURE_FITS
+        for scene in spec["scenes"]
+        for path in scene_fits(spec["kind"], scene)
+        if not path.endswith("_landscape.parquet")
+    ]
+    return list(dict.fromkeys(t0 + shown))
+
+
+def theories():
+    return {
+        s: spec["theory"] for s, spec in config["scenes"].items() if "theory" in spec
+    }
