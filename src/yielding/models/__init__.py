@@ -7,6 +7,6 @@ Each model module has ``DRIVE`` (the imposed variable), ``OBSERVABLE`` (the meas
 ``estimated_seconds(params, accuracy)`` (a bound on a point's wall time, for schedulers).
 """
 
-from . import hamiltonian, pt
+from . import epm, hamiltonian, pt
 
-MODELS = {"pt": pt, "hamiltonian": hamiltonian}
+MODELS = {"pt": pt, "hamiltonian": hamiltonian, "epm": epm}

@@ -1,0 +1,161 @@
+"""Physics and bookkeeping of the elasto-plastic model and its two integrators."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from conftest import model_defaults
+from yielding.eshelby import eshelby_kernel, self_term
+from yielding.models import epm
+from yielding.steady import Accuracy, run_to_steady_state
+
+
+def params(**kw):
+    return {**model_defaults("epm"), **kw}
+
+
+def quiet_system(L=16, T=0.0, gdot=0.0, **kw):
+    """A lattice with every threshold far out of reach, so nothing yields unless told to."""
+    system = epm.make_system(params(L=L, **kw), T, gdot, seed=1)
+    system.sy[:] = 1e6
+    return system
+
+
+def test_propagator_conventions():
+    L = 16
+    G = eshelby_kernel(L, q0=-1.0)
+    system = quiet_system(L)
+    assert G[0, 0] == -1.0
+    assert system.g0 == pytest.approx(-self_term(G, L)) and system.g0 == pytest.approx(0.5685, abs=1e-3)
+
+
+def test_an_instantaneous_event_empties_its_site_and_lowers_the_mean_exactly():
+    """A lone event: the site's own stress goes to 0, the mean drops by kappa sigma_i / (g0 N)."""
+    system = quiet_system()
+    rng = np.random.default_rng(0)
+    system.s[:] = rng.uniform(0.0, 0.5, system.N)
+    system.sum_s = system.s.sum()
+    system.s[37] = 1.3
+    system.sy[37] = 1.2
+    system.sum_s = system.s.sum()
+    before = system.mean_stress
+    assert system.step() == 1
+    assert abs(system.s[37]) < 1e-13
+    assert system.mean_stress - before == pytest.approx(-1.3 / (system.g0 * system.N), rel=1e-12)
+    assert system.sy[37] != 1.2 and system.sy[37] >= system.y_min  # a new threshold
+
+
+def test_pure_loading_raises_the_mean_by_mu_gdot_t_exactly():
+    system = quiet_system(gdot=1e-3)
+    before = system.mean_stress
+    out = system.advance(3)
+    assert system.events == 0 and system.ffts == 0  # a step with no active site does no FFT
+    assert system.mean_stress - before == pytest.approx(1e-3 * system.time, rel=1e-12)
+    # a sample is the time average over its steps: its mean is at its middle
+    assert out[-1] == pytest.approx(before + 1e-3 * (system.time - system.sample_steps * system.dt / 2), rel=1e-12)
+
+
+def geometric_fit_pvalue(k, p, bins=20):
+    """Chi-square goodness of fit of integer samples k >= 1 to the geometric law of parameter p,
+    on bins of about equal probability."""
+    law = stats.geom(p)
+    cuts = np.concatenate(([0.0], np.unique(law.ppf(np.linspace(0, 1, bins + 1)[1:-1])), [np.inf]))
+    observed = np.histogram(k, bins=cuts + 0.5)[0]  # counts of k in (cuts[i], cuts[i + 1]]
+    return stats.chisquare(observed, len(k) * np.diff(law.cdf(cuts))).pvalue
+
+
+def waiting_steps(sampler, x, T, alpha, dt, n, x_cut, p_cut, seed=0):
+    """Steps until a lone site at distance x activates (gdot = 0), n times."""
+    rng = np.random.default_rng(seed)
+    s, sy, active, marks = np.zeros(1), np.array([x]), np.zeros(1, np.bool_), np.zeros(1, np.bool_)
+    out = np.empty(n, dtype=np.int64)
+    for r in range(n):
+        if sampler == "fixed":
+            k = 1
+            while not epm._activate(s, sy, active, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, marks):
+                k += 1
+        else:
+            k, kind = epm._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks)
+            assert kind == epm.THERMAL
+        out[r] = k
+    return out
+
+
+@pytest.mark.parametrize("alpha", [1.5, 2.0])
+@pytest.mark.parametrize("sampler", ["fixed", "event"])
+@pytest.mark.parametrize("path", ["near", "thinned"])
+def test_arrhenius_waiting_times(alpha, sampler, path):
+    """A site held at x = sigmaY - sigma activates at rate exp(-x^alpha / T): its waiting steps
+    are geometric with p = 1 - exp(-dt rate). Both samplers, on the exact path (x < x_cut)
+    and the thinned one (the bound p_cut above the site's probability)."""
+    T, dt, x = 0.05, 0.1, 0.3
+    rate = math.exp(-(x**alpha) / T)
+    p = -math.expm1(-dt * rate)
+    x_cut, p_cut = (1.0, 0.0) if path == "near" else (0.0, min(1.0, 3 * p))
+    k = waiting_steps(sampler, x, T, alpha, dt, 3000, x_cut, p_cut)
+    fitted = -math.log1p(-1.0 / k.mean()) / dt  # maximum likelihood for a geometric law
+    assert fitted == pytest.approx(rate, rel=5 / math.sqrt(len(k)))
+    assert geometric_fit_pvalue(k, p) > 1e-3  # the whole law, not only its mean
+
+
+def test_finite_events_last_an_exponential_time():
+    """An event lasts a Geometric(q) number of steps, q = 1 - exp(-dt / tau_off): the
+    exponential law of mean tau_off sampled at the steps. Every site of a lattice at rest
+    is made to yield at once; the steps each stays active are counted."""
+    L, dt, tau_off = 64, 0.05, 1.0
+    system = quiet_system(L, events="finite", dt=dt, tau_off=tau_off, integrator="fixed")
+    system.s[:] = 1.0
+    system.sy[:] = 0.5
+    system.sum_s = system.s.sum()
+    system.step()  # every site yields, and relaxes for its first step
+    assert system.events == system.N
+    steps = np.ones(system.N, dtype=np.int64)
+    while system.active.any():
+        was = system.active.copy()
+        system.sy[:] = 1e6  # no site yields twice
+        system.step()
+        steps += was
+    q = -math.expm1(-dt / tau_off)
+    assert steps.mean() * dt == pytest.approx(dt / q, rel=0.03)  # dt/q = tau_off + dt/2 + O(dt^2)
+    assert geometric_fit_pvalue(steps, q) > 1e-3
+
+
+def run_point(integrator, T, gdot, seed=1, L=16, rel_err=1e-3, **kw):
+    system = epm.make_system(params(L=L, integrator=integrator, **kw), T, gdot, seed=seed)
+    return system, run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=1e6))
+
+
+def test_the_integrators_are_one_chain_at_zero_temperature():
+    """At T = 0 the event-driven integrator skips the fixed-step one's quiet steps and nothing
+    else: the same seed gives the same result bit for bit, with far fewer steps simulated."""
+    (a, ra), (b, rb) = run_point("fixed", 0.0, 1e-3, rel_err=5e-3), run_point("event", 0.0, 1e-3, rel_err=5e-3)
+    assert (ra.mean, ra.stderr, ra.steps) == (rb.mean, rb.stderr, rb.steps)
+    assert a.events == b.events and a.ffts == b.ffts
+    assert np.array_equal(a.s, b.s)
+
+
+def test_the_integrators_agree_at_finite_temperature():
+    """At T > 0 their random numbers differ; the flow-curve point agrees within the errors."""
+    ra = run_point("fixed", 0.02, 1e-2)[1]
+    rb = run_point("event", 0.02, 1e-2)[1]
+    assert abs(ra.mean - rb.mean) < 4 * math.hypot(ra.stderr, rb.stderr)
+
+
+def test_same_seed_same_result_and_no_thermal_draws_at_zero_temperature():
+    for integrator in ("fixed", "event"):
+        a, b = (run_point(integrator, 0.01, 1e-2, rel_err=5e-3)[1] for _ in range(2))
+        assert (a.mean, a.stderr, a.steps) == (b.mean, b.stderr, b.steps)
+    system, _ = run_point("fixed", 0.0, 1e-2, rel_err=5e-3)
+    ref = np.random.default_rng()
+    ref.bit_generator.state = epm.make_system(params(L=16), 0.0, 1e-2, seed=1).rng.bit_generator.state
+    ref.standard_exponential(system.events)  # the new thresholds are all a T = 0 run draws
+    assert system.rng.bit_generator.state == ref.bit_generator.state
+
+
+def test_finite_events_need_the_fixed_step_integrator():
+    with pytest.raises(ValueError, match="instantaneous"):
+        epm.make_system(params(events="finite", integrator="event"), 0.0, 1e-3, seed=1)
+    assert epm.check_params(params(events="finite", integrator="event"))
+    assert epm.check_params(params(events="finite", dt=0.6)) and not epm.check_params(params(events="finite"))
