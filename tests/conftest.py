@@ -1,5 +1,6 @@
 import os
 import shutil
+import sys
 from pathlib import Path
 
 import pytest
@@ -30,3 +31,10 @@ def snakemake_exe():
     if exe is None:
         pytest.fail("snakemake is not installed (run `make test`)")
     return exe
+
+
+def snakemake_call(exe, cwd, *args) -> tuple[list[str], dict]:
+    """The command and environment of a Snakemake run of this workflow in ``cwd``, with this
+    interpreter's environment first on PATH (the jobs call `python`)."""
+    env = {**os.environ, "PATH": os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")])}
+    return [exe, "-s", str(ROOT / "Snakefile"), "-d", str(cwd), *args], env

@@ -29,23 +29,42 @@ def mutated(path, value):
 BAD = {
     "negative temperature": (
         (("scenes", "pt_cuspy", "temperatures"), [0, -0.01]),
-        ["temperatures[1]", "-0.01", "minimum"],
+        ["temperatures[1]", "-0.01", "minimum", "must be a number >= 0"],
     ),
     "non-numeric temperature": (
         (("scenes", "pt_cuspy", "temperatures"), ["hot"]),
-        ["temperatures[0]", "'hot'", "number"],
+        ["temperatures[0]", "'hot'", "must be a number >= 0"],
     ),
-    "empty grid": ((("scenes", "pt_cuspy", "gdot"), []), ["scenes.pt_cuspy.gdot", "[]"]),
+    "empty temperatures": ((("scenes", "pt_cuspy", "temperatures"), []), ["temperatures = []", "at least 1 item"]),
+    "empty grid": ((("scenes", "pt_cuspy", "gdot"), []), ["scenes.pt_cuspy.gdot", "[]", "at least 1 item"]),
     "duplicated grid": ((("scenes", "pt_cuspy", "gdot"), [0.01, 0.010000001]), ["scenes.pt_cuspy.gdot", "same point"]),
-    "duplicated temperature": ((("scenes", "pt_cuspy", "temperatures"), [0, 0.01, 0.01]), ["temperatures", "0.01"]),
+    "duplicated temperature": (
+        (("scenes", "pt_cuspy", "temperatures"), [0, 0.01, 0.01]),
+        ["temperatures", "0.01", "same point", "distinct"],
+    ),
     "unknown scene key": ((("scenes", "pt_cuspy", "colour"), "red"), ["scenes.pt_cuspy", "colour"]),
     "unknown parameter": ((("scenes", "pt_cuspy", "params", "kappa"), 3), ["scenes.pt_cuspy.params", "kappa"]),
     "unknown model": ((("scenes", "pt_cuspy", "model"), "ising"), ["scenes.pt_cuspy.model", "'ising'"]),
     "unknown potential": ((("scenes", "pt_cuspy", "params", "potential"), "flat"), ["params.potential", "'flat'"]),
-    "H outside (0, 1)": ((("scenes", "pt_cuspy", "params", "H"), 1.5), ["params.H", "1.5"]),
-    "eps <= 0": ((("scenes", "pt_cuspy", "params", "eps"), 0.0), ["params.eps", "0.0"]),
-    "k0 with no sigma_c": ((("scenes", "pt_smooth", "params", "k0"), 7.0), ["params.k0", "7.0", "sigma_c"]),
-    "dt past stability": ((("scenes", "pt_smooth", "params", "dt"), 0.45), ["params.dt", "0.45", "stability"]),
+    "unknown hamiltonian potential": (
+        (("scenes", "ham_cuspy", "params", "potential"), "omega"),
+        ["ham_cuspy.params.potential", "'omega'", "['cuspy', 'smooth']"],
+    ),
+    "unknown accuracy key": ((("scenes", "pt_cuspy", "accuracy", "rel"), 0.1), ["pt_cuspy.accuracy", "'rel'"]),
+    "unknown figure key": ((("figures", "fig06_1pla1", "colour"), "red"), ["figures.fig06_1pla1", "'colour'"]),
+    "H outside (0, 1)": ((("scenes", "pt_cuspy", "params", "H"), 1.5), ["params.H", "1.5", "in (0, 1)"]),
+    "H = 0": ((("scenes", "pt_cuspy", "params", "H"), 0.0), ["params.H", "0.0", "in (0, 1)"]),
+    "eps <= 0": ((("scenes", "pt_cuspy", "params", "eps"), 0.0), ["params.eps", "0.0", "in (0, 0.1]"]),
+    "alpha <= 0": ((("scenes", "epm_inst", "params", "alpha"), 0.0), ["epm_inst.params.alpha", "0.0", "in (0, 10]"]),
+    "negative alpha": ((("scenes", "epm_inst", "params", "alpha"), -1.5), ["params.alpha", "-1.5", "in (0, 10]"]),
+    "k0 with no sigma_c": (
+        (("scenes", "pt_smooth", "params", "k0"), 7.0),
+        ["params.k0", "7.0", "must be < ", "sigma_c"],
+    ),
+    "dt past stability": (
+        (("scenes", "pt_smooth", "params", "dt"), 0.45),
+        ["params.dt", "0.45", "must be < ", "stability"],
+    ),
     "wrong type of seed": ((("scenes", "pt_cuspy", "seed"), 1.5), ["scenes.pt_cuspy.seed", "1.5", "integer"]),
     "figure names a missing scene": (
         (("figures", "fig06_1pla1", "scenes"), ["nope"]),
@@ -84,7 +103,9 @@ def test_wildcards_are_formatted_never_reprs():
     assert ycfg.fmt(1e-5) == "1e-05"
 
 
-@pytest.mark.parametrize("case", ["negative temperature", "figure names a missing scene", "k0 with no sigma_c"])
+@pytest.mark.parametrize(
+    "case", ["negative temperature", "figure names a missing scene", "k0 with no sigma_c", "alpha <= 0"]
+)
 def test_workflow_refuses_bad_config_before_any_job(tmp_path, snakemake_exe, case):
     (path, value), words = BAD[case]
     cfg_file = tmp_path / "bad.yaml"
@@ -115,6 +136,9 @@ def test_cli_refuses_bad_point_arguments(tmp_path, capsys):
     assert "'kappa' is unknown" in capsys.readouterr().err
     assert main(["simulate", "ising", "gdot=0.1", "--out", out]) == 2
     assert "ising" in capsys.readouterr().err
+    for bad in ("T=nan", "gdot=inf"):
+        assert main(["simulate", "pt", "gdot=0.1", bad, "--out", out]) == 2
+        assert f"{bad.replace('=', ' = ')}: must be a finite number" in capsys.readouterr().err
     assert not (tmp_path / "p.parquet").exists()
 
 
@@ -127,7 +151,7 @@ def test_simulate_help_lists_models_and_defaults(capsys):
 
 
 SECTIONS = {"pt_params": "### The Prandtl-Tomlinson model", "hamiltonian_params": "### The Hamiltonian model",
-            "accuracy": "### Accuracy"}  # fmt: skip
+            "epm_params": "### The elasto-plastic model", "accuracy": "### Accuracy"}  # fmt: skip
 
 
 @pytest.mark.parametrize("group", sorted(SECTIONS))

@@ -6,16 +6,21 @@ yielding check-config config/config.yaml
 """
 
 import argparse
+import hashlib
 import json
 import logging
 import os
 import re
 import sys
+from pathlib import Path
 
 import jsonschema
 import pandas as pd
 
+from . import SOURCE_DIGEST
 from . import config as cfg
+from .checkpoint import Checkpoint, point_key
+from .errors import NonFiniteState
 from .io import load_state, provenance, read_parquets, save_state, write_parquet
 from .models import MODELS
 
@@ -56,6 +61,7 @@ def parse_assignments(model: str, assignments: list[str], extra: dict) -> dict:
         if not sep:
             raise cfg.ConfigError(f"argument {item!r} is not key=value")
         values[key] = _parse_value(text)
+    cfg.check_finite(values)
     schema = _point_schema(model, extra)
     for key in values:
         if key not in schema["properties"]:
@@ -106,12 +112,20 @@ def cmd_simulate(args) -> None:
     accuracy = Accuracy(**{k: rest.pop(k) for k in acc_props})
     drive = MODELS[args.model].DRIVE
     state = load_state(args.state_in) if args.state_in else None
-    row, final = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy, state)
+    checkpoint = None
+    if args.checkpoint:
+        # what the point computes, and from which start and code: a checkpoint of anything else is not resumed
+        start = hashlib.sha256(Path(args.state_in).read_bytes()).hexdigest() if args.state_in else ""
+        key = point_key(model=args.model, values=values, start=start, code=SOURCE_DIGEST)
+        checkpoint = Checkpoint(args.checkpoint, key, args.checkpoint_every)
+    row, final = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy, state, checkpoint)
     row["scene"] = args.scene
     row["initial_state"] = args.state_in or ""
     if args.state_out:
         save_state(final, args.state_out)
     write_parquet(pd.DataFrame([row]), args.out)
+    if checkpoint is not None:
+        checkpoint.remove()
 
 
 TRAJECTORY_KEYS = {
@@ -219,7 +233,10 @@ def cmd_check_config(args) -> None:
     import yaml
 
     try:
-        config = yaml.safe_load(open(args.config))
+        with open(args.config) as f:
+            config = yaml.safe_load(f)
+    except OSError as err:
+        raise cfg.ConfigError(f"{args.config} cannot be read: {err.strerror}") from None
     except yaml.YAMLError as err:
         raise cfg.ConfigError(f"{args.config} is not valid YAML: {err}") from None
     config = cfg.validate(config)
@@ -244,6 +261,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", default="", help="scene name recorded with the result")
     p.add_argument("--state-in", default="", help="start from this state (.npz) instead of the model's own start")
     p.add_argument("--state-out", default="", help="write the final physical state here (.npz)")
+    p.add_argument(
+        "--checkpoint",
+        default="",
+        help="resume from this checkpoint (.npz) if it holds this point; write it while running",
+    )
+    p.add_argument(
+        "--checkpoint-every", type=float, default=600.0, help="wall seconds between checkpoints (default 600)"
+    )
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser(
@@ -329,6 +354,9 @@ def main(argv=None) -> int:
     except cfg.ConfigError as err:
         print(f"yielding {args.command}: {err}", file=sys.stderr)
         return 2
+    except NonFiniteState as err:  # the run went wrong: say where, write nothing
+        print(f"yielding {args.command}: {err}", file=sys.stderr)
+        return 3
     return 0
 
 

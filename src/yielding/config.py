@@ -49,19 +49,58 @@ def _leaf(error: jsonschema.ValidationError) -> jsonschema.ValidationError:
     return error
 
 
+TYPE_WORDS = {"number": "a number", "integer": "an integer", "string": "a string", "object": "a mapping",
+              "array": "a list", "boolean": "true or false"}  # fmt: skip
+RANGE_VALIDATORS = {"minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "type", "minItems", "maxItems",
+                    "const", "multipleOf"}  # fmt: skip
+
+
+def allowed(schema) -> str:
+    """What a schema accepts, in words: ``a number in (0, 1)``, ``an integer >= 2``, ``one of [...]``."""
+    if not isinstance(schema, dict):
+        return ""
+    if "enum" in schema:
+        return f"one of {schema['enum']}"
+    if "const" in schema:
+        return repr(schema["const"])
+    words = TYPE_WORDS.get(schema.get("type"), "")
+    lo = ("(", schema["exclusiveMinimum"]) if "exclusiveMinimum" in schema else ("[", schema.get("minimum"))
+    hi = (")", schema["exclusiveMaximum"]) if "exclusiveMaximum" in schema else ("]", schema.get("maximum"))
+    if lo[1] is not None and hi[1] is not None:
+        words += f" in {lo[0]}{lo[1]}, {hi[1]}{hi[0]}"
+    elif lo[1] is not None:
+        words += f" {'>' if lo[0] == '(' else '>='} {lo[1]}"
+    elif hi[1] is not None:
+        words += f" {'<' if hi[0] == ')' else '<='} {hi[1]}"
+    if schema.get("type") == "array":
+        n_min, n_max = schema.get("minItems"), schema.get("maxItems")
+        if n_min is not None and n_min == n_max:
+            words += f" of {n_min} items"
+        elif n_min is not None:
+            words += f" of at least {n_min} item{'s' if n_min > 1 else ''}"
+        elif n_max is not None:
+            words += f" of at most {n_max} items"
+        if isinstance(schema.get("items"), dict) and (item := allowed(schema["items"])):
+            words += f", each {item}"
+    return words.strip()
+
+
 def error_message(error: jsonschema.ValidationError) -> str:
+    """``config key KEY = VALUE: what is wrong; must be WHAT IS ALLOWED [the key's description]``."""
     error = _leaf(error)
     where = key_path(error.absolute_path)
     value = error.instance
     if error.validator == "additionalProperties":
-        allowed = sorted(error.schema.get("properties", {}))
-        unknown = sorted(set(value) - set(allowed)) if isinstance(value, dict) else value
-        return f"config key {where}: unknown key(s) {unknown}; allowed: {allowed}"
+        keys = sorted(error.schema.get("properties", {}))
+        unknown = sorted(set(value) - set(keys)) if isinstance(value, dict) else value
+        return f"config key {where}: unknown key(s) {unknown}; allowed: {keys}"
     hint = ""
     if isinstance(value, str) and re.fullmatch(r"[-+]?\d+(\.\d*)?[eE][-+]?\d+", value):
         hint = f" (YAML reads {value} as a string: write it with a decimal point, e.g. 1.0e-5)"
+    rule = allowed(error.schema) if error.validator in RANGE_VALIDATORS else ""
+    rule = f"; must be {rule}" if rule else ""
     desc = error.schema.get("description") if isinstance(error.schema, dict) else None
-    return f"config key {where} = {value!r}: {error.message}{hint}" + (f" [{desc}]" if desc else "")
+    return f"config key {where} = {value!r}: {error.message}{rule}{hint}" + (f" [{desc.strip()}]" if desc else "")
 
 
 def validate(config: dict) -> dict:
@@ -98,12 +137,35 @@ def _unique_formatted(values, where: str) -> None:
     for i, v in enumerate(values):
         s = fmt(v)
         if s in seen:
-            raise ConfigError(f"config key {where}: values {values[seen[s]]!r} and {v!r} are the same point ({s})")
+            raise ConfigError(
+                f"config key {where}: values {values[seen[s]]!r} and {v!r} are the same point ({s}); "
+                "must be distinct in 6 significant digits"
+            )
         seen[s] = i
+
+
+def check_finite(node, path: str = "") -> None:
+    """Every number is finite: a schema's minimum and maximum let NaN (YAML ``.nan``) and inf through."""
+    if isinstance(node, dict):
+        for key, sub in node.items():
+            check_finite(sub, f"{path}.{key}" if path else str(key))
+    elif isinstance(node, list):
+        for i, sub in enumerate(node):
+            check_finite(sub, f"{path}[{i}]")
+    elif isinstance(node, float) and not np.isfinite(node):
+        raise ConfigError(f"config key {path} = {node!r}: must be a finite number")
+
+
+def _ordered(spec: dict, where: str, low: str, high: str) -> None:
+    if low in spec and high in spec and not spec[low] < spec[high]:
+        raise ConfigError(
+            f"config key {where}.{low} = {spec[low]!r}, {where}.{high} = {spec[high]!r}: must be {low} < {high}"
+        )
 
 
 def check(config: dict) -> None:
     """What the schema cannot say; raises :class:`ConfigError` naming the key and value."""
+    check_finite(config)
     scenes = config["scenes"]
     drives = {mod.DRIVE for mod in MODELS.values()}
     for name, scene in scenes.items():
@@ -115,9 +177,14 @@ def check(config: dict) -> None:
                 f"config key scenes.{name}.{other}: the {scene['model']} model is driven by {drive}, not {other}"
             )
         _unique_formatted(grid_values(scene[drive]), f"scenes.{name}.{drive}")
+        for low, high in (("gdot_min", "gdot_max"), ("sigma_min", "sigma_max")):
+            _ordered(scene.get("fit_T0", {}), f"scenes.{name}.fit_T0", low, high)
         for key, value, why in model.check_params(scene["params"]):
             raise ConfigError(f"config key scenes.{name}.params.{key} = {value!r}: {why}")
     for fig, spec in config["figures"].items():
+        if spec["kind"] == "collapse_quality":
+            for low, high in (("gdot_min", "gdot_max"), ("sigma_min", "sigma_max")):
+                _ordered(spec, f"figures.{fig}", low, high)
         for i, scene in enumerate(spec["scenes"]):
             if scene not in scenes:
                 raise ConfigError(

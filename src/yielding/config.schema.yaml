@@ -12,6 +12,13 @@ properties:
     type: string
     default: results
     description: folder (relative to the working directory) that receives every output
+  checkpoint_seconds:
+    type: number
+    exclusiveMinimum: 0
+    default: 300
+    description: >
+      wall seconds between a running point's checkpoints (results/checkpoints/, removed when
+      the point is done); a killed job started again resumes from its last one
   scenes:
     type: object
     minProperties: 1
@@ -38,8 +45,8 @@ $defs:
           logspace:
             type: array
             prefixItems:
-              - {type: number}
-              - {type: number}
+              - {type: number, minimum: -300, maximum: 300}
+              - {type: number, minimum: -300, maximum: 300}
               - {type: integer, minimum: 1}
             minItems: 3
             maxItems: 3
@@ -154,6 +161,7 @@ $defs:
         description: "q^2 in the Eshelby kernel: continuum q^2, or lattice 2 - 2 cos q"
       flow_sigma:
         type: number
+        exclusiveMinimum: 0
         default: 1.0
         description: stress of the flowing state an independent start begins from
       flow_time:
@@ -170,10 +178,10 @@ $defs:
     properties:
       L:
         type: integer
-        minimum: 1
+        minimum: 2
         maximum: 8192
         default: 64
-        description: linear size of the periodic L x L lattice
+        description: linear size of the periodic L x L lattice (L = 1 has no q != 0 mode, no Eshelby kernel)
       alpha:
         type: number
         exclusiveMinimum: 0
@@ -363,6 +371,17 @@ $defs:
               items: {enum: [lin, log, collapse]}
               default: [log, collapse]
               description: "flow curves on linear (lin) or log gdot (log) axes, and the collapse"
+            extra_collapses:
+              type: array
+              description: more collapse panels, each with its own exponents (Fig. 5's wrong collapse)
+              items:
+                type: object
+                additionalProperties: false
+                required: [psi, inv_alpha]
+                properties:
+                  psi: {type: number, exclusiveMinimum: 0}
+                  inv_alpha: {type: number, exclusiveMinimum: 0}
+                  title: {type: string}
             effective_beta:
               $ref: "#/$defs/range"
               description: >

@@ -12,10 +12,11 @@ log = logging.getLogger(__name__)
 
 
 def simulate_point(
-    model: str, params: dict, T: float, drive: float, seed: int, accuracy: Accuracy, state=None
+    model: str, params: dict, T: float, drive: float, seed: int, accuracy: Accuracy, state=None, checkpoint=None
 ) -> tuple[dict, dict]:
     """Run one (T, driving value) point of ``model`` to its steady state, from ``state`` if
-    given; returns its result row and its final physical state.
+    given (and from ``checkpoint``, a :class:`yielding.checkpoint.Checkpoint`, if it holds this
+    point); returns its result row and its final physical state.
 
     The point's random stream is ``point_rng(seed, fmt(T), fmt(drive))``, so the same
     arguments give the same result bit for bit, from the workflow or from the command line.
@@ -25,7 +26,7 @@ def simulate_point(
     system = mod.make_system(params, T, drive, seed, state)
     log.info("%s: T=%s %s=%s params=%s accuracy=%s", model, keys[0], mod.DRIVE, keys[1], params, accuracy)
     wall, cpu = time.perf_counter(), time.process_time()
-    result = run_to_steady_state(system, accuracy)
+    result = run_to_steady_state(system, accuracy, checkpoint=checkpoint)
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
     obs = mod.OBSERVABLE
     row = {

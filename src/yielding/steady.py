@@ -108,6 +108,15 @@ class BlockSeries:
                 return
             self._coarsen()
 
+    def state(self) -> dict:
+        return {"values": self.values.copy(), "width": self.width, "pending": self._pending.copy()}
+
+    def restore(self, state: dict) -> None:
+        values = np.asarray(state["values"], dtype=float)
+        self._values[: len(values)] = values
+        self.n, self.width = len(values), int(state["width"])
+        self._pending = np.asarray(state["pending"], dtype=float)
+
     def _coarsen(self) -> None:
         """Merge neighbouring blocks pairwise; the width doubles."""
         half = self.n // 2
@@ -172,19 +181,32 @@ def target_met(est: Estimate, acc: Accuracy) -> str | None:
 
 
 def run_to_steady_state(
-    system, acc: Accuracy, *, first_chunk: int = 512, max_chunk: int = 1 << 18, report_every: float = 10.0
+    system,
+    acc: Accuracy,
+    *,
+    checkpoint=None,
+    first_chunk: int = 512,
+    max_chunk: int = 1 << 18,
+    report_every: float = 10.0,
 ) -> SteadyState:
     """Run ``system`` until its steady-state mean meets ``acc`` or simulated time reaches ``acc.t_max``.
 
     ``system`` has ``dt``, ``sample_steps``, ``steps``, ``time`` and ``advance(n)``, which
     returns the means of up to ``n`` consecutive samples (fewer only if it sets its optional
     ``arrested``). Chunks grow as a quarter of the run so far, so the run overshoots the
-    point where the target is met by at most a quarter.
+    point where the target is met by at most a quarter. With a
+    :class:`yielding.checkpoint.Checkpoint`, the run starts from it if it holds this point, and
+    writes it between chunks when due; chunk sizes depend only on the samples done, so a
+    resumed run ends exactly as an uninterrupted one.
     """
     series = BlockSeries()
     sample_time = system.sample_steps * system.dt
     max_samples = max(1, int(np.floor(acc.t_max / sample_time)))
     done = 0
+    saved = checkpoint.load(system) if checkpoint is not None else None
+    if saved is not None:
+        series.restore(saved)
+        done = int(saved["done"])
     last_report = time.monotonic()
     while True:
         chunk = int(min(max(first_chunk, done // 4), max_chunk, max_samples - done))
@@ -238,3 +260,5 @@ def run_to_steady_state(
                 n_blocks=est.n,
                 block_time=block_time,
             )
+        if checkpoint is not None and checkpoint.due():
+            checkpoint.save(system, series.state() | {"done": done})

@@ -38,8 +38,12 @@ rule simulate:
         state_in=lambda w, input: (
             f"--state-in {input.state}" if "state" in input.keys() else ""
         ),
+        # not an output: it must outlive a killed job, and the job removes it when done
+        checkpoint=f"{RESULTS}/checkpoints/{{scene}}/T={{T}}/{{drive}}={{value}}.npz",
+        every=config["checkpoint_seconds"],
     shell:
         "python -m yielding simulate {params.model} {params.args} {params.state_in} --scene {wildcards.scene}"
+        " --checkpoint {params.checkpoint} --checkpoint-every {params.every}"
         " --state-out {output.state} --out {output.point} 2> {log}"
 
 

@@ -40,6 +40,7 @@ import math
 import numpy as np
 from numba import njit
 
+from ..errors import NonFiniteState
 from ..eshelby import EshelbyFFT, eshelby_kernel, self_term
 from ..noise import point_rng
 
@@ -216,7 +217,9 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
         for i in range(n):
             x = sy[i] - (s[i] + load) - shift
             if x < x_cut:
-                bound = _p_activate(x, T, alpha, dt)
+                # max: the hair above can put the nearest site's x a rounding below 0, where
+                # x**alpha is NaN for non-integer alpha; its largest probability is at x = 0
+                bound = _p_activate(max(x, 0.0), T, alpha, dt)
                 if bound > 0.0:
                     c = rng.geometric(bound)
                     if c <= horizon:
@@ -410,9 +413,19 @@ class EPMSystem:
                 out[done] = self._acc / self.sample_steps
                 done += 1
                 self._acc, self._fill = 0.0, 0
-        if not np.isfinite(self.sum_s):
-            raise FloatingPointError(f"epm: non-finite stress by step {self.steps} at T={self.T:g}, gdot={self.gdot:g}")
+        if not math.isfinite(self.sum_s):  # any non-finite stress makes the running sum non-finite
+            self._non_finite()
         return out
+
+    def _non_finite(self):
+        """Raise :class:`NonFiniteState`, naming the step, the first non-finite site and the point."""
+        bad = np.flatnonzero(~(np.isfinite(self.s) & np.isfinite(self.sy)))
+        site = int(bad[0]) if bad.size else -1
+        value = f"s={self.s[site]}, sy={self.sy[site]}" if bad.size else f"sum={self.sum_s}"
+        raise NonFiniteState(
+            f"epm: non-finite stress by step {self.steps} (t = {self.time:g}, site {site}: {value}) "
+            f"at T={self.T:g}, gdot={self.gdot:g}, params={self.params}"
+        )
 
     def get_state(self) -> dict:
         """The physical state: stresses (loading included), thresholds, active sites."""
@@ -427,6 +440,7 @@ class EPMSystem:
         self.active = np.array(state["active"], dtype=np.bool_)
         self.off = np.array(state["steps_left"], dtype=np.int64)
         self.steps = 0
+        self.sum_s = float(self.s.sum())  # the running sum must describe the new stresses
 
 
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> EPMSystem:

@@ -27,6 +27,10 @@ time, from the point's ``numpy.random.Generator``. At T = 0 the pass draws nothi
 has stopped (gdot = 0 exactly in the long run) and the point is recorded as arrested.
 (The pass sums ``(de/dt)^2`` over sites rather than taking a maximum, which would keep it
 from vectorising; the sum bounds the maximum.)
+
+The strains are stored relative to a whole-number ``base`` that the run re-centres now and
+then (:meth:`HamiltonianSystem._rebase`), so a lattice that has flowed to a strain of 1e6 or
+1e9 keeps the full resolution of its position inside each interval.
 """
 
 import functools
@@ -36,6 +40,7 @@ import numpy as np
 from numba import njit
 
 from ..disorder import initial_intervals, width
+from ..errors import NonFiniteState
 from ..eshelby import EshelbyFFT, eshelby_kernel
 from ..noise import point_rng
 from ..trig import sin_2pi
@@ -47,6 +52,9 @@ OBSERVABLE = "gdot"
 ARREST_RATE = 1e-10  # |de/dt| below which a T = 0 system counts as stopped
 NOISE_BUFFER = 1 << 16  # normal draws per refill of the thermal-noise buffer (512 KiB: stays in L2)
 BLOCK = 64  # sites per vectorised block of the pass
+REBASE = 64.0  # the strains are re-centred by a multiple of this once site 0 is REBASE/2 away (_rebase)
+REBASE_STEPS = 1024  # steps of a run between two checks for re-centring
+MAX_JUMP = 2.0**24  # a step farther than this (or to inf) is a blow-up: the site is set to NaN
 FASTMATH = {"contract", "reassoc", "nsz"}  # FMA and reordered sums; NaN and inf keep their meaning
 # The pass also uses error_model="numpy": no zero-division test (widths are >= 1), which
 # would otherwise keep the loop from vectorising.
@@ -103,6 +111,9 @@ def _stepper(potential: int):
                     lo = el[i]
                     hi = er[i]
                     if ei >= hi or ei < lo:
+                        if not abs(ei - lo) < MAX_JUMP:  # inf or a blow-up: the walk would never end;
+                            e[i] = np.nan  # NaN instead, which the run's finiteness check reports
+                            continue
                         kk = k[i]
                         while ei >= hi:
                             kk += 1
@@ -126,10 +137,6 @@ def _fill_normals(rng, out, scale):
         out[i] = scale * rng.standard_normal()
 
 
-class NonFiniteState(FloatingPointError):
-    """A step produced a non-finite value; the run must stop and write nothing."""
-
-
 class HamiltonianSystem:
     """An L x L lattice at fixed temperature ``T`` and stress ``sigma``."""
 
@@ -149,6 +156,7 @@ class HamiltonianSystem:
         self.el = np.empty(self.N)
         self.er = np.empty(self.N)
         self.k = np.zeros(self.N, dtype=np.int64)
+        self.base = 0.0  # a whole number: the strain of site i is base + e[i] (see _rebase)
         if state is None:
             self.e[:] = 0.0
             initial_intervals(np.uint64(self.key), self.N, self.el, self.er)
@@ -184,12 +192,14 @@ class HamiltonianSystem:
         key = np.uint64(self.key)
         dt, amplitude = self.dt, self.amplitude
         total, vmax = 0.0, 0.0
-        for _ in range(n_steps):
-            fft.apply()
-            noise = self._noise_row() if self.thermal else None
-            sum_f, v = step(e, field, el, er, k, key, sigma, dt, amplitude, noise)
-            total += sum_f
-            vmax = max(vmax, v)
+        for first in range(0, n_steps, REBASE_STEPS):
+            self._rebase()
+            for _ in range(min(REBASE_STEPS, n_steps - first)):
+                fft.apply()
+                noise = self._noise_row() if self.thermal else None
+                sum_f, v = step(e, field, el, er, k, key, sigma, dt, amplitude, noise)
+                total += sum_f
+                vmax = max(vmax, v)
         if not math.isfinite(total):
             bad = int(np.flatnonzero(~np.isfinite(self.e))[0]) if not np.isfinite(self.e).all() else -1
             raise NonFiniteState(
@@ -212,8 +222,10 @@ class HamiltonianSystem:
         return out
 
     def get_state(self) -> dict:
-        """The physical state (strain and interval bookkeeping), to hand on along a chain."""
-        return {"L": self.L, "e": self.e.copy(), "el": self.el.copy(), "er": self.er.copy(), "k": self.k.copy()}
+        """The physical state (strain and interval bookkeeping), to hand on along a chain; the
+        strains and interval edges are relative to ``base`` (absolute strain ``base + e``)."""
+        return {"L": self.L, "e": self.e.copy(), "el": self.el.copy(), "er": self.er.copy(), "k": self.k.copy(),
+                "base": self.base}  # fmt: skip
 
     def set_state(self, state: dict) -> None:
         if int(state["L"]) != self.L:
@@ -222,6 +234,27 @@ class HamiltonianSystem:
         self.el[:] = state["el"]
         self.er[:] = state["er"]
         self.k[:] = state["k"]
+        self.base = float(state.get("base", 0.0))
+        self._rebase()
+
+    def _rebase(self) -> None:
+        """Move ``c = REBASE * round(e_0 / REBASE)`` from ``e``, ``el`` and ``er`` into ``base``.
+
+        The strain grows without bound in a flowing state; stored as it is, an absolute strain
+        of 1e6 would leave the position inside an interval (and the force, and the residual
+        rate that decides arrest) only ~1e-10 of resolution. Re-centred, the arrays stay
+        within a few REBASE of 0. ``c`` is a whole number, so the shift is exact for every
+        site within |c|/2 of site 0, and it depends on the state only modulo REBASE: two
+        states that differ by a multiple of REBASE are stored alike and run alike.
+        """
+        e0 = float(self.e[0])
+        if abs(e0) < 0.5 * REBASE or not math.isfinite(e0):
+            return
+        c = REBASE * math.floor(e0 / REBASE + 0.5)
+        self.e -= c
+        self.el -= c
+        self.er -= c
+        self.base += c
 
 
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> HamiltonianSystem:

@@ -42,6 +42,7 @@ import math
 import numpy as np
 from numba import njit
 
+from ..errors import NonFiniteState
 from ..noise import fill_eta_h, point_rng
 
 POTENTIALS = ("cuspy", "smooth", "omega")
@@ -165,10 +166,6 @@ def _kernel(potential: int):
         return -1
 
     return run
-
-
-class NonFiniteState(FloatingPointError):
-    """A step produced a non-finite value; the run must stop and write nothing."""
 
 
 class PTSystem:

@@ -1,0 +1,97 @@
+"""Checkpoints of a running point: the system's whole state, its random stream and the
+steady-state run's own bookkeeping, written atomically every so many seconds of wall time.
+
+A system's state is every array and scalar among its attributes (arrays that are views of
+FFT buffers are refilled in place, so the views stay views) plus its Generator's bit-generator
+state. The checkpoint is taken between chunks of :func:`yielding.steady.run_to_steady_state`,
+whose chunk sizes depend only on the samples done, so a resumed run repeats the uninterrupted
+one bit for bit. A checkpoint carries the digest of what the point was asked to compute; one
+that does not match (the point's parameters changed) is ignored, never resumed.
+"""
+
+import hashlib
+import json
+import logging
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+
+SCALARS = (bool, int, float, np.bool_, np.integer, np.floating)
+RNG = "__rng__"
+KEY = "__key__"
+RUN = "__run__."  # prefix of the steady-state run's own entries
+
+
+def point_key(**what) -> str:
+    """Digest of a point's definition (JSON of ``what``, keys sorted)."""
+    return hashlib.sha256(json.dumps(what, sort_keys=True, default=str).encode()).hexdigest()
+
+
+def system_state(system) -> dict:
+    """Every array and scalar attribute of ``system``, and its random stream's state as JSON."""
+    state = {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in vars(system).items()
+             if isinstance(v, (np.ndarray, *SCALARS))}  # fmt: skip
+    state[RNG] = json.dumps(system.rng.bit_generator.state)
+    return state
+
+
+def restore_system(system, state: dict) -> None:
+    """Put ``state`` (from :func:`system_state`) back into ``system``; arrays of the same shape and
+    dtype are overwritten in place."""
+    system.rng.bit_generator.state = json.loads(str(state[RNG]))
+    for key, value in state.items():
+        if key == RNG:
+            continue
+        current = getattr(system, key, None)
+        if isinstance(current, np.ndarray) and current.shape == value.shape and current.dtype == value.dtype:
+            current[...] = value
+        elif isinstance(current, SCALARS):
+            setattr(system, key, type(current)(value.item() if isinstance(value, np.ndarray) else value))
+        else:
+            setattr(system, key, np.array(value))
+
+
+class Checkpoint:
+    """A point's checkpoint file at ``path``, written at most every ``every`` wall seconds."""
+
+    def __init__(self, path, key: str, every: float):
+        self.path, self.key, self.every = Path(path), key, float(every)
+        self._last = time.monotonic()
+
+    def due(self) -> bool:
+        return time.monotonic() - self._last >= self.every
+
+    def save(self, system, run: dict) -> None:
+        """Write the system's state and the run's entries ``run`` atomically (temporary file, then rename)."""
+        entries = system_state(system) | {RUN + k: v for k, v in run.items()} | {KEY: self.key}
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp.npz")
+        try:
+            np.savez(tmp, **entries)
+            os.replace(tmp, self.path)
+        finally:
+            tmp.unlink(missing_ok=True)
+        self._last = time.monotonic()
+        log.info("checkpoint: t=%.4g steps=%d -> %s", system.time, system.steps, self.path)
+
+    def load(self, system) -> dict | None:
+        """Restore ``system`` from the file and return the run's entries, or None if there is no
+        checkpoint of this point."""
+        if not self.path.exists():
+            return None
+        with np.load(self.path) as data:
+            entries = {k: data[k] for k in data.files}
+        if str(entries.pop(KEY)) != self.key:
+            log.warning("checkpoint %s belongs to another point definition: ignored", self.path)
+            return None
+        run = {k[len(RUN) :]: v for k, v in entries.items() if k.startswith(RUN)}
+        restore_system(system, {k: v for k, v in entries.items() if not k.startswith(RUN)})
+        log.info("resumed from checkpoint %s at t=%.4g steps=%d", self.path, system.time, system.steps)
+        return run
+
+    def remove(self) -> None:
+        self.path.unlink(missing_ok=True)

@@ -1,0 +1,71 @@
+"""Checkpoints: a run interrupted between chunks and resumed from its last checkpoint ends bit
+for bit as the uninterrupted run, for every model and integrator; a checkpoint of another
+point is never resumed."""
+
+import numpy as np
+import pytest
+
+from conftest import model_defaults
+from yielding.checkpoint import Checkpoint
+from yielding.models import MODELS
+from yielding.steady import Accuracy, run_to_steady_state
+
+CASES = {
+    "pt": ({"potential": "smooth", "eps": 1e-6}, 0.01, 0.05),
+    "hamiltonian": ({"L": 16, "potential": "cuspy"}, 0.003, 0.6),
+    "epm_fixed": ({"L": 16, "events": "finite", "dt": 0.05}, 0.01, 0.05),
+    "epm_event": ({"L": 16, "integrator": "event", "dt": 0.1}, 0.01, 1e-3),
+}
+ACCURACY = Accuracy(rel_err=0.004, t_max=2e4, min_eff=20)
+CHUNK = 32  # samples in the first chunk: small, so that every case runs several
+
+
+class Killed(Exception):
+    pass
+
+
+def make(case):
+    model = case.split("_")[0]
+    params, T, drive = CASES[case]
+    return MODELS[model].make_system({**model_defaults(model), **params}, T, drive, seed=5)
+
+
+def interrupted_after(system, chunks: int):
+    """Make ``system.advance`` fail on its call number ``chunks + 1``, as a killed job would."""
+    advance, calls = system.advance, []
+
+    def failing(n):
+        calls.append(n)
+        if len(calls) > chunks:
+            raise Killed
+        return advance(n)
+
+    system.advance = failing
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_a_resumed_run_ends_as_the_uninterrupted_one(case, tmp_path):
+    whole = run_to_steady_state(make(case), ACCURACY, first_chunk=CHUNK)
+    assert whole.steps > 0
+    path = tmp_path / "point.npz"
+    first = make(case)
+    interrupted_after(first, 3)
+    with pytest.raises(Killed):
+        run_to_steady_state(first, ACCURACY, checkpoint=Checkpoint(path, "key", every=0.0), first_chunk=CHUNK)
+    assert path.exists()
+    with np.load(path) as data:
+        assert 0 < int(data["__run__.done"]) and int(data["steps"]) < whole.steps  # the run was cut short
+    checkpoint = Checkpoint(path, "key", every=1e9)
+    resumed = run_to_steady_state(make(case), ACCURACY, checkpoint=checkpoint, first_chunk=CHUNK)
+    assert resumed == whole
+
+
+def test_a_checkpoint_of_another_point_is_ignored(tmp_path):
+    path = tmp_path / "point.npz"
+    first = make("pt")
+    interrupted_after(first, 2)
+    with pytest.raises(Killed):
+        run_to_steady_state(first, ACCURACY, checkpoint=Checkpoint(path, "old parameters", every=0.0))
+    fresh = make("pt")
+    assert Checkpoint(path, "new parameters", every=1e9).load(fresh) is None
+    assert fresh.steps == 0
