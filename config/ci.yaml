@@ -51,6 +51,20 @@ scenes:
         johnson_samwer_log: {C0: 0.44, C: 1.70, C_prime: 27.47}
         johnson_samwer_regularised: {C: 0.45, C_prime: 1.41, kappa: 0.375}
         master_curve: {C: 0.61, C_prime: 2.0, kappa: 0.5}
+  epm_inst:
+    model: epm
+    params: {L: 16, alpha: 2.0, events: instantaneous, dt: 0.1}
+    temperatures: [0, 0.01]
+    gdot: [1.0e-3, 3.0e-3, 1.0e-2, 3.0e-2]
+    accuracy: {rel_err: 0.02, t_max: 1.0e+5, min_eff: 20}
+    seed: 3
+  epm_finite:
+    model: epm
+    params: {L: 16, alpha: 2.0, events: finite, dt: 0.05}
+    temperatures: [0, 0.01]
+    gdot: [1.0e-2, 3.0e-2, 0.1, 0.3]
+    accuracy: {rel_err: 0.02, t_max: 2.0e+3, min_eff: 20}
+    seed: 4
   pt_tau:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 0.0, b: 1.0, dt: 0.01}
@@ -59,6 +73,15 @@ scenes:
     seed: 4
 
 figures:
+  fig03_epm_instantaneous: {kind: flow_collapse, scenes: [epm_inst], psi: 0.75, inv_alpha: 0.5}
+  fig04_epm_finiteduration:
+    {kind: flow_collapse, scenes: [epm_finite], psi: 0.75, inv_alpha: 0.5, effective_beta: [1.0e-3, 0.1]}
+  fig05_epm_alpha1p5:
+    kind: flow_collapse
+    scenes: [epm_inst]
+    psi: 1.0
+    inv_alpha: 0.6666666666666666
+    extra_collapses: [{psi: 0.75, inv_alpha: 0.5, title: wrong collapse}]
   fig01_512parab: {kind: flow_collapse, scenes: [ham_cuspy], psi: 0.75, inv_alpha: 0.5, panels: [lin, log, collapse]}
   fig02_256smooth:
     kind: flow_collapse

@@ -32,6 +32,30 @@ scenes:
         johnson_samwer_log: {C0: 0.44, C: 1.70, C_prime: 27.47}
         johnson_samwer_regularised: {C: 0.45, C_prime: 1.41, kappa: 0.375}
         master_curve: {C: 0.61, C_prime: 2.0, kappa: 0.5}
+  epm_inst:  # Figs. 3 and 9(c): EPM, instantaneous events, alpha = 2 (paper: 2048^2)
+    model: epm
+    params: {L: 64, alpha: 2.0, events: instantaneous, dt: 0.1}
+    temperatures: [0, 0.001, 0.003, 0.01, 0.03]
+    gdot: {logspace: [-5, -1, 9]}
+    accuracy: {rel_err: 0.003, t_max: 1.0e+8}
+    seed: 3
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
+  epm_finite:  # Fig. 4: EPM, finite-duration events (tau_off = 1), alpha = 2
+    model: epm
+    params: {L: 64, alpha: 2.0, events: finite, tau_off: 1.0, dt: 0.05}
+    temperatures: [0, 0.001, 0.003, 0.01, 0.03]
+    gdot: {logspace: [-3, -1, 5]}
+    accuracy: {rel_err: 0.003, t_max: 4.0e+4}
+    seed: 4
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {beta: 1.42}}
+  epm_alpha1p5:  # Fig. 5: EPM, instantaneous events, alpha = 3/2
+    model: epm
+    params: {L: 64, alpha: 1.5, events: instantaneous, dt: 0.1}
+    temperatures: [0, 0.001, 0.003, 0.01, 0.03]
+    gdot: {logspace: [-5, -1, 9]}
+    accuracy: {rel_err: 0.003, t_max: 1.0e+8}
+    seed: 5
+    theory: {psi: 1.0, inv_alpha: 0.6666666666666666}
   pt_cuspy:  # Fig. 6: PT, cuspy potential, H = 2/3
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
@@ -80,6 +104,26 @@ figures:
     inv_alpha: 0.6666666666666666
     panels: [lin, log, collapse]
     caption: "Fig. 2: Hamiltonian model, smooth potentials, L = 64 (paper: 256); collapse psi = 4/3, alpha = 3/2"
+  fig03_epm_instantaneous:
+    kind: flow_collapse
+    scenes: [epm_inst]
+    psi: 0.75
+    inv_alpha: 0.5
+    caption: "Fig. 3: EPM, instantaneous events, alpha = 2, L = 64 (paper: 2048); collapse psi = 3/4, alpha = 2"
+  fig04_epm_finiteduration:
+    kind: flow_collapse
+    scenes: [epm_finite]
+    psi: 0.75
+    inv_alpha: 0.5
+    effective_beta: [1.0e-3, 2.0e-2]
+    caption: "Fig. 4: EPM, finite events (tau_off = 1), alpha = 2, L = 64; collapse psi = 3/4; inset: effective beta"
+  fig05_epm_alpha1p5:
+    kind: flow_collapse
+    scenes: [epm_alpha1p5]
+    psi: 1.0
+    inv_alpha: 0.6666666666666666
+    extra_collapses: [{psi: 0.75, inv_alpha: 0.5, title: "wrong collapse"}]
+    caption: "Fig. 5: EPM, instantaneous events, alpha = 3/2, L = 64; collapses psi = 1, alpha = 3/2 (right), psi = 3/4, alpha = 2 (wrong)"
   fig06_1pla1:
     kind: flow_collapse
     scenes: [pt_cuspy]
@@ -111,7 +155,7 @@ figures:
     caption: "Fig. 8: Hamiltonian, smooth potentials: sigma(T) at fixed gdot; Eqs. interpolacion, interpolacion_full"
   fig09_log23:
     kind: master_curve
-    scenes: [pt_smooth, ham_smooth]  # the EPM instantaneous scene joins as a third panel
+    scenes: [pt_smooth, ham_smooth, epm_inst]
     caption: "Fig. 9: master curves [sigma(gdot, 0) - sigma(gdot, T)] / T^(1/alpha) against gdot / T^psi, theory's exponents"
   # The free collapse fits, one figure per scene: the stress (strain-rate) window is the T = 0
   # fit's; the PT smooth and omega fits leave out T = 0.1, a third of the smooth potential's
@@ -141,3 +185,15 @@ figures:
     scenes: [pt_omega]
     T_max: 0.03
     caption: "Free collapse fit, PT, omega = 3/2: the measure over (psi, 1/alpha) and the collapse at the fit"
+  fig17_collapse_epm_inst:
+    kind: collapse_quality
+    scenes: [epm_inst]
+    caption: "Free collapse fit, EPM, instantaneous events, alpha = 2: the measure over (psi, 1/alpha) and the collapse at the fit"
+  fig18_collapse_epm_finite:
+    kind: collapse_quality
+    scenes: [epm_finite]
+    caption: "Free collapse fit, EPM, finite events, alpha = 2: the measure over (psi, 1/alpha) and the collapse at the fit"
+  fig19_collapse_epm_alpha1p5:
+    kind: collapse_quality
+    scenes: [epm_alpha1p5]
+    caption: "Free collapse fit, EPM, instantaneous events, alpha = 3/2: the measure over (psi, 1/alpha) and the collapse at the fit"

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from synthetic import coverage_band, flow_table, power_law_T0
 
-from yielding.analysis.fits import effective_beta, fit_t0
+from yielding.analysis.fits import effective_beta, fit_t0, sigma_T0
 
 TRUE = {"sigma_c": 0.5, "beta": 1.5, "A": 2.0}
 
@@ -86,3 +86,23 @@ def test_arrested_and_hot_points_never_enter():
                           "gdot_err": [0.0, 0.01]})  # fmt: skip
     fit = fit_t0(pd.concat([table, extra], ignore_index=True), n_boot=20)
     assert fit["n_candidates"] == 10
+
+
+def test_a_flat_curve_has_sigma_c_and_no_beta():
+    """A measured sigma that does not rise with gdot (the instantaneous EPM's T = 0 curve) is
+    recorded as flat: sigma_c the weighted mean, within its error of the truth, beta NaN; the
+    T = 0 curve it implies is that constant."""
+    rng = np.random.default_rng(7)
+    gdot = np.geomspace(1e-5, 1e-1, 9)
+    err = np.full(9, 0.001)
+    fit = fit_t0(flow_table(0.0, gdot, 0.58 + err * rng.standard_normal(9), "sigma", err))
+    assert fit["shape"] == "flat" and np.isnan(fit["beta"]) and fit["A"] == np.inf
+    assert abs(fit["sigma_c"] - 0.58) < 3 * fit["sigma_c_err"] < 3 * 0.001
+    assert np.all(sigma_T0(gdot, pd.Series(fit)) == fit["sigma_c"])
+
+
+def test_a_rising_curve_is_never_called_flat():
+    """The flat rule leaves every power-law data set of the other tests to the power-law fit."""
+    rng = np.random.default_rng(8)
+    shapes = {fit_t0(power_law_T0(rng, rel_err=0.01), n_boot=10)["shape"] for _ in range(20)}
+    assert shapes == {"power_law"}

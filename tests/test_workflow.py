@@ -1,7 +1,6 @@
 """The Snakemake workflow: every config dry-runs, a figure target asks only for its own jobs,
-and config/ci.yaml really runs, producing the four PT figures with complete provenance."""
+and config/ci.yaml really runs, producing its figures with complete provenance."""
 
-import os
 import re
 import subprocess
 import sys
@@ -11,13 +10,16 @@ import pandas as pd
 import pytest
 import yaml
 
-from conftest import ROOT
+from conftest import ROOT, snakemake_call
 from yielding import config as ycfg
 from yielding.cli import main
 
 CONFIGS = sorted((ROOT / "config").glob("*.yaml"))
 CI_FIGURES = [
     "fig01_512parab",
+    "fig03_epm_instantaneous",
+    "fig04_epm_finiteduration",
+    "fig05_epm_alpha1p5",
     "fig02_256smooth",
     "fig06_1pla1",
     "fig07_1pla2",
@@ -30,11 +32,8 @@ CI_FIGURES = [
 
 
 def snakemake(exe, *args, cwd):
-    """Run Snakemake with this interpreter's environment first on PATH (the jobs call `python`)."""
-    env = {**os.environ, "PATH": os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")])}
-    return subprocess.run(
-        [exe, "-s", str(ROOT / "Snakefile"), "-d", str(cwd), *args], capture_output=True, text=True, env=env
-    )
+    cmd, env = snakemake_call(exe, cwd, *args)
+    return subprocess.run(cmd, capture_output=True, text=True, env=env)
 
 
 def dry_run_outputs(exe, cwd, *args):
@@ -119,7 +118,7 @@ def ci_run(snakemake_exe, tmp_path_factory):
 
 
 @pytest.mark.workflow
-def test_ci_run_makes_the_four_figures(ci_run):
+def test_ci_run_makes_its_figures(ci_run):
     for fig in CI_FIGURES:
         for ext in ("pdf", "png", "parquet"):
             path = ci_run / "figures" / f"{fig}.{ext}"

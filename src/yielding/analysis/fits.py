@@ -1,14 +1,17 @@
 """The T = 0 flow-curve fit ``gdot = A (sigma - sigma_c)^beta`` near sigma_c: its fit-range rule,
-its bootstrap uncertainties, and the effective beta over a stated range of sigma - sigma_c."""
+its bootstrap uncertainties, the flat case (a measured sigma that does not rise with gdot has no
+such law), and the effective beta over a stated range of sigma - sigma_c."""
 
 import numpy as np
 import pandas as pd
+from scipy.stats import chi2 as chi2_law
 
 from .least_squares import bootstrap, half_width, weighted_fit
 
 MIN_POINTS = 4
 P_MIN = 0.05  # a run of points is described by the power law when its chi2 p-value reaches this
 N_BOOT = 400
+FLAT_Z = 2.0  # a measured sigma rising by less than this many errors of its slope is flat
 SEED = 0
 
 
@@ -20,6 +23,13 @@ def sigma_of_gdot(gdot, sigma_c, beta, log_A):
 def gdot_of_sigma(sigma, sigma_c, beta, log_A):
     """gdot = A (sigma - sigma_c)^beta above sigma_c, 0 below"""
     return np.exp(log_A) * np.clip(sigma - sigma_c, 0.0, None) ** beta
+
+
+def sigma_T0(gdot, fit_T0) -> np.ndarray:
+    """sigma(gdot, 0) of a scene's T = 0 fit: ``sigma_c + (gdot / A)^(1/beta)``, or sigma_c if flat."""
+    if fit_T0.get("shape") == "flat":
+        return np.full(np.shape(gdot), float(fit_T0["sigma_c"]))
+    return sigma_of_gdot(gdot, fit_T0["sigma_c"], fit_T0["beta"], np.log(fit_T0["A"]))
 
 
 def _initial_guess(sigma, gdot, w):
@@ -57,6 +67,32 @@ def _fit_power_law(rows: pd.DataFrame):
     p0 = _initial_guess(sigma, gdot, 1.0 / err)
     p0 = (min(p0[0], float(sigma.min()) - 1e-9), *p0[1:])
     return weighted_fit(model, x, value, err, p0, bounds), model, x, err, bounds
+
+
+def _flat(rows: pd.DataFrame, z: float = FLAT_Z) -> dict | None:
+    """The flat case, or None: a measured sigma whose weighted slope ``b`` against ln gdot is
+    below ``z`` standard errors, ``b < z err_b``, does not rise with gdot, so no power law with
+    beta > 0 describes it; sigma_c is then the weighted mean, its error Birge-scaled."""
+    measured, _, sigma, err = _data(rows)
+    if measured != "sigma":
+        return None
+    log_gdot = np.log(rows["gdot"].to_numpy(float))
+    slope = weighted_fit(lambda x, a, b: a + b * x, log_gdot, sigma, err, (sigma.mean(), 0.0))
+    if slope.params[1] >= z * slope.errors[1]:
+        return None
+    w = err**-2.0
+    dof = len(sigma) - 1
+    chi2 = float(np.sum(w * (sigma - np.sum(w * sigma) / w.sum()) ** 2))
+    return {
+        "sigma_c": float(np.sum(w * sigma) / w.sum()),
+        "sigma_c_err": float(np.sqrt(max(1.0, chi2 / dof) / w.sum())),
+        "slope": float(slope.params[1]),
+        "slope_err": float(slope.errors[1]),
+        "chi2": chi2,
+        "dof": dof,
+        "rule": f"flat: d sigma / d ln gdot = {slope.params[1]:.3g} +- {slope.errors[1]:.2g} < {z:g} errors; "
+        "sigma_c = weighted mean",
+    }
 
 
 def _choose_run(rows: pd.DataFrame, p_min: float):
@@ -109,6 +145,9 @@ def fit_t0(
         )
     measured = candidates["observable"].iloc[0]
     candidates = candidates.sort_values("gdot" if measured == "sigma" else "sigma")
+    flat = _flat(candidates)
+    if flat is not None:
+        return _flat_record(flat, candidates, p_min, n_boot)
     (fit, model, x, err, bounds), rows, rule = _choose_run(candidates, p_min)
     samples = bootstrap(model, x, err, fit, n_boot, np.random.default_rng(seed), bounds)
     samples[:, 2] = np.exp(samples[:, 2])
@@ -117,6 +156,7 @@ def fit_t0(
     sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
     return {
         "fit": "T0",
+        "shape": "power_law",
         "sigma_c": float(fit.params[0]),
         "sigma_c_err": float(fit.errors[0]),
         "sigma_c_boot_err": float(boot_err[0]),
@@ -141,6 +181,40 @@ def fit_t0(
         "sigma_min": float(sigma.min()),
         "sigma_max": float(sigma.max()),
         "measured": measured,
+    }
+
+
+def _flat_record(flat: dict, rows: pd.DataFrame, p_min: float, n_boot: int) -> dict:
+    """The T = 0 fit's record of a flat curve: sigma_c with its error, no beta (NaN), A infinite."""
+    nan = float("nan")
+    sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
+    return {
+        "fit": "T0",
+        "shape": "flat",
+        "sigma_c": flat["sigma_c"],
+        "sigma_c_err": flat["sigma_c_err"],
+        "sigma_c_boot_err": flat["sigma_c_err"],
+        "beta": nan,
+        "beta_err": nan,
+        "beta_boot_err": nan,
+        "A": float("inf"),
+        "A_err": nan,
+        "A_boot_err": nan,
+        "chi2": flat["chi2"],
+        "dof": flat["dof"],
+        "chi2_dof": flat["chi2"] / flat["dof"],
+        "p_value": float(chi2_law.sf(flat["chi2"], flat["dof"])),
+        "error_scale": float(np.sqrt(max(1.0, flat["chi2"] / flat["dof"]))),
+        "n_points": len(rows),
+        "n_candidates": len(rows),
+        "range_rule": flat["rule"],
+        "p_min": p_min,
+        "n_boot": n_boot,
+        "gdot_min": float(gdot.min()),
+        "gdot_max": float(gdot.max()),
+        "sigma_min": float(sigma.min()),
+        "sigma_max": float(sigma.max()),
+        "measured": "sigma",
     }
 
 

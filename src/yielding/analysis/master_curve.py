@@ -4,7 +4,7 @@ and their fit by ``y = [C^-1 ln(C'/x^kappa + 1)]^(1/alpha)`` (the paper's Eq. in
 import numpy as np
 import pandas as pd
 
-from .fits import sigma_of_gdot
+from .fits import sigma_T0
 from .least_squares import weighted_fit
 
 BOUNDS = ([-15.0, -15.0, 0.05], [15.0, 15.0, 5.0])  # ln C, ln C', kappa
@@ -13,11 +13,6 @@ BOUNDS = ([-15.0, -15.0, 0.05], [15.0, 15.0, 5.0])  # ln C, ln C', kappa
 def master_y(x, C, C_prime, kappa, inv_alpha):
     """y = [C^-1 ln(C' / x^kappa + 1)]^(1/alpha)"""
     return (np.log1p(C_prime * x**-kappa) / C) ** inv_alpha
-
-
-def sigma_T0(gdot, fit_T0) -> np.ndarray:
-    """sigma(gdot, 0) = sigma_c + (gdot / A)^(1/beta), the scene's T = 0 fit."""
-    return sigma_of_gdot(gdot, fit_T0["sigma_c"], fit_T0["beta"], np.log(fit_T0["A"]))
 
 
 def master_points(table: pd.DataFrame, fit_T0, psi: float, inv_alpha: float, min_snr: float = 3.0) -> pd.DataFrame:

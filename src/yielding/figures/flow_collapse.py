@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.collapse import collapse
-from ..analysis.fits import effective_beta, sigma_of_gdot
+from ..analysis.fits import effective_beta, sigma_T0
 from .output import save, temperature_colors
 
 TITLES = {"lin": "flow curves", "log": "flow curves, log-lin", "collapse": "collapse"}
@@ -40,8 +40,9 @@ def _flow_panel(ax, table, fit, sigma_c, colors, log: bool) -> list[pd.DataFrame
         )
     if fit is not None:
         g = np.geomspace(fit["gdot_min"], fit["gdot_max"], 100)
-        s = sigma_of_gdot(g, fit["sigma_c"], fit["beta"], np.log(fit["A"]))
-        label = f"T = 0 fit: $\\sigma_c$ = {fit['sigma_c']:.4f}, $\\beta$ = {fit['beta']:.2f}"
+        s = sigma_T0(g, fit)
+        shape = "flat, no $\\beta$" if fit.get("shape") == "flat" else f"$\\beta$ = {fit['beta']:.2f}"
+        label = f"T = 0 fit: $\\sigma_c$ = {fit['sigma_c']:.4f}, {shape}"
         ax.plot(s, g, "--", color="gray", lw=1.5, label=label)
         numbers.append(pd.DataFrame({"T": 0.0, "x": s, "y": g, "x_err": 0.0, "y_err": 0.0, "curve": "fit"}))
     ax.axvline(sigma_c, color="gray", ls=":", lw=1)
@@ -83,7 +84,8 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     """Panels named by ``spec["panels"]``: gdot against sigma on linear (``lin``) or
     log (``log``) axes, one curve per T with the T = 0 fit, and ``collapse``:
     ``gdot / T^psi`` against ``(sigma - sigma_c) / T^(1/alpha)`` with the figure's exponents, and
-    with ``effective_beta``, an inset at the effective beta of the T = 0 points (Fig. 4).
+    with ``effective_beta``, an inset at the effective beta of the T = 0 points (Fig. 4); then one
+    more collapse panel for each of ``extra_collapses`` (Fig. 5's wrong exponents).
 
     ``inputs``: the scene's flow-curve table, then (optionally) its T = 0 fit.
     """
@@ -91,16 +93,22 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     fit = pd.read_parquet(inputs[1]).iloc[0] if len(inputs) > 1 else None
     sigma_c = fit["sigma_c"] if spec.get("sigma_c", "fit") == "fit" else float(spec["sigma_c"])
     psi, inv_alpha = spec["psi"], spec["inv_alpha"]
-    panels = spec.get("panels", ["log", "collapse"])
+    extra = spec.get("extra_collapses", [])
+    panels = spec.get("panels", ["log", "collapse"]) + ["extra"] * len(extra)
     colors = temperature_colors(table["T"])
     fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4.2), constrained_layout=True, squeeze=False)
     numbers = []
-    for label, (ax, panel) in zip("abc", zip(axes[0], panels, strict=True), strict=False):
-        if panel == "collapse":
-            parts = [_collapse_panel(ax, table, sigma_c, psi, inv_alpha, colors)]
+    for label, (ax, panel) in zip("abcdef", zip(axes[0], panels, strict=True), strict=False):
+        if panel in ("collapse", "extra"):
+            if panel == "extra":
+                other = extra.pop(0)
+                p, ia, what = other["psi"], other["inv_alpha"], other.get("title", "collapse")
+            else:
+                p, ia, what = psi, inv_alpha, "collapse"
+            parts = [_collapse_panel(ax, table, sigma_c, p, ia, colors)]
             ax.legend(fontsize=7)
-            title = rf"collapse, $\psi$ = {psi:.4g}, $1/\alpha$ = {inv_alpha:.4g}, $\sigma_c$ = {sigma_c:.4f}"
-            if "effective_beta" in spec:
+            title = rf"{what}, $\psi$ = {p:.4g}, $1/\alpha$ = {ia:.4g}, $\sigma_c$ = {sigma_c:.4f}"
+            if panel == "collapse" and "effective_beta" in spec:
                 parts.append(_effective_beta_inset(ax, table, sigma_c, inv_alpha, spec["effective_beta"], colors))
         else:
             parts = _flow_panel(ax, table, fit, sigma_c, colors, log=panel == "log")
