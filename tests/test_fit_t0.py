@@ -8,6 +8,7 @@ import pytest
 from synthetic import coverage_band, flow_table, power_law_T0
 
 from yielding.analysis.fits import effective_beta, fit_t0, sigma_T0
+from yielding.cli import main
 
 TRUE = {"sigma_c": 0.5, "beta": 1.5, "A": 2.0}
 
@@ -106,3 +107,15 @@ def test_a_rising_curve_is_never_called_flat():
     rng = np.random.default_rng(8)
     shapes = {fit_t0(power_law_T0(rng, rel_err=0.01), n_boot=10)["shape"] for _ in range(20)}
     assert shapes == {"power_law"}
+
+
+def test_the_command_refuses_too_few_points_in_one_line(tmp_path, capsys):
+    """`yielding fit-t0` on a curve of 3 points exits with status 2 and a message, no traceback,
+    and writes no fit."""
+    table = power_law_T0(np.random.default_rng(9), n=3)
+    table.to_parquet(tmp_path / "curve.parquet")
+    out = tmp_path / "fit.parquet"
+    assert main(["fit-t0", str(tmp_path / "curve.parquet"), "--scene", "s", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "yielding fit-t0: T = 0 fit: 3 flowing points" in err and "Traceback" not in err
+    assert not out.exists()

@@ -20,7 +20,7 @@ import pandas as pd
 from . import SOURCE_DIGEST
 from . import config as cfg
 from .checkpoint import Checkpoint, point_key
-from .errors import NonFiniteState
+from .errors import NonFiniteState, Refused
 from .io import load_state, provenance, read_parquets, save_state, write_parquet
 from .models import MODELS
 
@@ -351,7 +351,7 @@ def main(argv=None) -> int:
     logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     try:
         args.func(args)
-    except cfg.ConfigError as err:
+    except (cfg.ConfigError, Refused) as err:
         print(f"yielding {args.command}: {err}", file=sys.stderr)
         return 2
     except NonFiniteState as err:  # the run went wrong: say where, write nothing

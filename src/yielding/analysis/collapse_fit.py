@@ -17,6 +17,7 @@ import pandas as pd
 from numba import njit
 from scipy.optimize import minimize, minimize_scalar
 
+from ..errors import Refused
 from .least_squares import half_width
 
 MIN_TEMPERATURES = 2
@@ -82,13 +83,13 @@ def selected_rows(
     counts = rows.groupby("T").size()
     rows = rows[rows["T"].isin(counts.index[counts >= MIN_PER_CURVE])]
     if rows["T"].nunique() < MIN_TEMPERATURES:
-        raise ValueError(
+        raise Refused(
             f"collapse fit: needs flow curves at {MIN_TEMPERATURES} or more temperatures T > 0 with "
             f"{MIN_PER_CURVE} or more points each; the selection (T <= {T_max:g}, {sigma_min:g} <= sigma <= "
             f"{sigma_max:g}, {gdot_min:g} <= gdot <= {gdot_max:g}) has points per T {counts.to_dict()}"
         )
     if len(rows) < MIN_POINTS:
-        raise ValueError(f"collapse fit: {len(rows)} points selected; at least {MIN_POINTS} needed")
+        raise Refused(f"collapse fit: {len(rows)} points selected; at least {MIN_POINTS} needed")
     return rows
 
 
@@ -240,7 +241,7 @@ def fit_collapse(
     bounds = [tuple(psi_range), tuple(inv_alpha_range), (float(c.sigma.min()), float(c.sigma.max()))]
     land, best, S_min = _global_min(_objective(c, n_min), bounds, grid)
     if S_min >= PENALTY:
-        raise ValueError(
+        raise Refused(
             f"collapse fit: the scaled ranges of the curves do not overlap (fewer than {n_min} of "
             f"{len(c.T)} points inside another curve's range) anywhere in psi in {list(psi_range)}, "
             f"1/alpha in {list(inv_alpha_range)}, sigma_c in {list(bounds[2])}"

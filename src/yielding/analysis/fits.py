@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import chi2 as chi2_law
 
+from ..errors import Refused
 from .least_squares import bootstrap, half_width, weighted_fit
 
 MIN_POINTS = 4
@@ -43,7 +44,7 @@ def _initial_guess(sigma, gdot, w):
         if coef[1] > 0 and (best is None or chi2 < best[0]):
             best = (chi2, coef[0], beta, -beta * np.log(coef[1]))
     if best is None:
-        raise ValueError("T = 0 fit: sigma does not grow with gdot in the fit range")
+        raise Refused("T = 0 fit: sigma does not grow with gdot in the fit range")
     return best[1:]
 
 
@@ -112,7 +113,7 @@ def _choose_run(rows: pd.DataFrame, p_min: float):
         if best is None or fitted[0].p_value > best[0][0].p_value:
             best = (fitted, run)
     if best is None:
-        raise ValueError(f"T = 0 fit: no run of {MIN_POINTS} or more points could be fitted")
+        raise Refused(f"T = 0 fit: no run of {MIN_POINTS} or more points could be fitted")
     return (*best, f"largest p (no run from the lowest point reaches p >= {p_min:g})")
 
 
@@ -139,7 +140,7 @@ def fit_t0(
     keep = (table["T"] == 0) & (g > 0) & (g >= gdot_min) & (g <= gdot_max) & (s >= sigma_min) & (s <= sigma_max)
     candidates = table[keep]
     if len(candidates) < MIN_POINTS:
-        raise ValueError(
+        raise Refused(
             f"T = 0 fit: {len(candidates)} flowing points with {gdot_min:g} <= gdot <= {gdot_max:g} and "
             f"{sigma_min:g} <= sigma <= {sigma_max:g}; at least {MIN_POINTS} needed"
         )
@@ -225,7 +226,7 @@ def effective_beta(table: pd.DataFrame, sigma_c: float, dsigma_min: float, dsigm
     ds = table["sigma"] - sigma_c
     rows = table[(table["T"] == 0) & (table["gdot"] > 0) & (ds >= dsigma_min) & (ds <= dsigma_max)]
     if len(rows) < 3:
-        raise ValueError(
+        raise Refused(
             f"effective beta: {len(rows)} flowing T = 0 points with {dsigma_min:g} <= sigma - sigma_c <= "
             f"{dsigma_max:g} (sigma_c = {sigma_c:g}); at least 3 needed"
         )

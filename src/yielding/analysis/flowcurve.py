@@ -2,6 +2,8 @@
 
 import pandas as pd
 
+from ..errors import Refused
+
 COLUMNS = ["T", "gdot", "sigma"]
 
 
@@ -13,5 +15,5 @@ def flow_curve(points: pd.DataFrame) -> pd.DataFrame:
     """
     missing = [c for c in COLUMNS if c not in points]
     if missing:
-        raise ValueError(f"point tables lack columns {missing}")
+        raise Refused(f"point tables lack columns {missing}")
     return points.sort_values(["T", "gdot", "sigma"], kind="stable").reset_index(drop=True)

@@ -4,6 +4,7 @@ curves, and its fits by the paper's Eq. (interpolacion) and regularised Eq. (int
 import numpy as np
 import pandas as pd
 
+from ..errors import Refused
 from .least_squares import weighted_fit
 from .master_curve import fit_master_curve, master_y, sigma_T0
 
@@ -76,7 +77,7 @@ def fit_js_log(points: pd.DataFrame, sigma_c: float, psi: float, inv_alpha: floa
     times the Birge factor ``max(1, sqrt(chi2/dof))``."""
     T, gdot, sigma, err = (points[k].to_numpy(float) for k in ("T", "gdot", "sigma", "sigma_err"))
     if len(T) < 4 or not (T > 0).any():
-        raise ValueError(f"Johnson-Samwer fit: {len(T)} points, {int((T > 0).sum())} at T > 0; at least 4 needed")
+        raise Refused(f"Johnson-Samwer fit: {len(T)} points, {int((T > 0).sum())} at T > 0; at least 4 needed")
 
     def model(X, C0, log_C, log_cp):
         return js_log(X[0], X[1], sigma_c, C0, np.exp(log_C), np.exp(log_cp), psi, inv_alpha, beta)
@@ -91,7 +92,7 @@ def fit_js_log(points: pd.DataFrame, sigma_c: float, psi: float, inv_alpha: floa
         if c > 0 and (best is None or chi2 < best[0]):
             best = (chi2, c0, -np.log(c) / inv_alpha, log_cp)
     if best is None:
-        raise ValueError("Johnson-Samwer fit: sigma does not fall with T at fixed gdot")
+        raise Refused("Johnson-Samwer fit: sigma does not fall with T at fixed gdot")
     fit = weighted_fit(model, np.vstack([T, gdot]), sigma, err, best[1:])
     e = fit.errors * fit.scale
     C, C_prime = np.exp(fit.params[1:])

@@ -4,6 +4,7 @@ and their fit by ``y = [C^-1 ln(C'/x^kappa + 1)]^(1/alpha)`` (the paper's Eq. in
 import numpy as np
 import pandas as pd
 
+from ..errors import Refused
 from .fits import sigma_T0
 from .least_squares import weighted_fit
 
@@ -52,7 +53,7 @@ def _initial_guess(x, y, w, inv_alpha):
             if c > 0 and (best is None or chi2 < best[0]):
                 best = (chi2, -np.log(c) / inv_alpha, log_cp, kappa)
     if best is None:
-        raise ValueError("master-curve fit: y does not decrease from positive values as x grows")
+        raise Refused("master-curve fit: y does not decrease from positive values as x grows")
     return best[1:]
 
 
@@ -62,7 +63,7 @@ def fit_master_curve(x, y, y_err, inv_alpha: float) -> dict:
     Birge factor ``max(1, sqrt(chi2/dof))``."""
     x, y, y_err = (np.asarray(a, float) for a in (x, y, y_err))
     if len(x) < 4:
-        raise ValueError(f"master-curve fit: {len(x)} points; at least 4 needed for C, C', kappa")
+        raise Refused(f"master-curve fit: {len(x)} points; at least 4 needed for C, C', kappa")
 
     def model(x, log_C, log_cp, kappa):
         return master_y(x, np.exp(log_C), np.exp(log_cp), kappa, inv_alpha)
