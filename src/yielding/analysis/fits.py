@@ -154,7 +154,6 @@ def fit_t0(
     samples[:, 2] = np.exp(samples[:, 2])
     boot_err = half_width(samples)
     A = float(np.exp(fit.params[2]))
-    sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
     return {
         "fit": "T0",
         "shape": "power_law",
@@ -172,23 +171,21 @@ def fit_t0(
         "chi2_dof": fit.chi2 / fit.dof,
         "p_value": fit.p_value,
         "error_scale": fit.scale,
-        "n_points": len(rows),
-        "n_candidates": len(candidates),
-        "range_rule": rule,
-        "p_min": p_min,
-        "n_boot": n_boot,
-        "gdot_min": float(gdot.min()),
-        "gdot_max": float(gdot.max()),
-        "sigma_min": float(sigma.min()),
-        "sigma_max": float(sigma.max()),
-        "measured": measured,
+        **_points_used(rows, len(candidates), rule, p_min, n_boot, measured),
     }
+
+
+def _points_used(rows: pd.DataFrame, n_candidates: int, rule: str, p_min: float, n_boot: int, measured: str) -> dict:
+    """The part of a T = 0 fit's record that says which points it used, and by which rule."""
+    sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
+    return {"n_points": len(rows), "n_candidates": n_candidates, "range_rule": rule, "p_min": p_min, "n_boot": n_boot,
+            "gdot_min": float(gdot.min()), "gdot_max": float(gdot.max()), "sigma_min": float(sigma.min()),
+            "sigma_max": float(sigma.max()), "measured": measured}  # fmt: skip
 
 
 def _flat_record(flat: dict, rows: pd.DataFrame, p_min: float, n_boot: int) -> dict:
     """The T = 0 fit's record of a flat curve: sigma_c with its error, no beta (NaN), A infinite."""
     nan = float("nan")
-    sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
     return {
         "fit": "T0",
         "shape": "flat",
@@ -206,16 +203,7 @@ def _flat_record(flat: dict, rows: pd.DataFrame, p_min: float, n_boot: int) -> d
         "chi2_dof": flat["chi2"] / flat["dof"],
         "p_value": float(chi2_law.sf(flat["chi2"], flat["dof"])),
         "error_scale": float(np.sqrt(max(1.0, flat["chi2"] / flat["dof"]))),
-        "n_points": len(rows),
-        "n_candidates": len(rows),
-        "range_rule": flat["rule"],
-        "p_min": p_min,
-        "n_boot": n_boot,
-        "gdot_min": float(gdot.min()),
-        "gdot_max": float(gdot.max()),
-        "sigma_min": float(sigma.min()),
-        "sigma_max": float(sigma.max()),
-        "measured": "sigma",
+        **_points_used(rows, len(rows), flat["rule"], p_min, n_boot, "sigma"),
     }
 
 
