@@ -4,19 +4,23 @@
    step does its FFT pair: column fft_steps), at L = 128, 256, 512, against its floor: the bare pyFFTW forward + inverse
    pair, plus at T > 0 the naive random numbers of a step (N uniforms and N exponentials),
    which the exact thinning sampler avoids.
-2. The event-driven speed-up over fixed-step at equal accuracy (instantaneous events):
-   both integrators run the same Markov chain (bit for bit at T = 0), so a fixed-step run
-   to the same target takes the event-driven run's steps at the fixed-step cost per step,
-   measured from the same state.
+   Costs per step are those of ``advance`` (the compiled loop a run uses).
+2. The event-driven speed-up over fixed-step at equal accuracy (instantaneous events, at
+   the scenes' dt): both integrators run the same Markov chain (bit for bit at T = 0), so
+   a fixed-step run to the same target takes the event-driven run's steps at the
+   fixed-step cost per step, measured from the same state.
 
     python benchmarks/bench_epm.py [--sizes 128 256 512] [--rates 1e-3 1e-4 1e-5] [--L 128]
+                                   [--dt 0.1] [--rel-err 3e-3]
 """
 
 import argparse
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import yaml
 
 from yielding.config import load_schema
 from yielding.io import write_parquet
@@ -24,6 +28,8 @@ from yielding.models import epm
 from yielding.steady import Accuracy, run_to_steady_state
 
 DEFAULTS = {k: v["default"] for k, v in load_schema()["$defs"]["epm_params"]["properties"].items()}
+SCENES = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
+SCENE_DT = yaml.safe_load(SCENES.read_text())["scenes"]["epm_inst"]["params"]["dt"]  # instantaneous events
 
 
 def seconds_per(f, n: int) -> float:
@@ -32,6 +38,14 @@ def seconds_per(f, n: int) -> float:
     for _ in range(n):
         f()
     return (time.perf_counter() - t) / n
+
+
+def seconds_per_step(system, steps: int) -> float:
+    """Wall seconds per step of ``system.advance``, over at least ``steps`` steps."""
+    n, before = max(1, -(-steps // system.sample_steps)), system.steps
+    t = time.perf_counter()
+    system.advance(n)
+    return (time.perf_counter() - t) / (system.steps - before)
 
 
 def naive_draws(rng, n: int) -> None:
@@ -45,9 +59,9 @@ def fixed_step_row(L: int, T: float) -> dict:
     system = epm.make_system(p, T, 1.0, seed=1)
     system.advance(4)  # into the flowing state
     n = max(20, 2_000_000 // L**2)
-    active_before, ffts = system.active.mean(), system.ffts
-    step = seconds_per(system.step, n)
-    fft_fraction = (system.ffts - ffts) / (n + 1)
+    active_before, ffts, steps = system.active.mean(), system.ffts, system.steps
+    step = seconds_per_step(system, n)
+    fft_fraction = (system.ffts - ffts) / (system.steps - steps)
     pair = seconds_per(system.fft.fft_pair, n)
     rng = np.random.default_rng(0)
     naive = seconds_per(lambda: naive_draws(rng, L * L), n) if T > 0 else 0.0
@@ -56,18 +70,17 @@ def fixed_step_row(L: int, T: float) -> dict:
             "step_over_floor": step / (pair + naive)}  # fmt: skip
 
 
-def speedup_rows(L, rates, T_values, rel_err) -> list[dict]:
+def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
     rows = []
     for T in T_values:
         for gdot in rates:
-            p = {**DEFAULTS, "L": L, "events": "instantaneous", "dt": 1.0, "integrator": "event"}
+            p = {**DEFAULTS, "L": L, "events": "instantaneous", "dt": dt, "integrator": "event"}
             system = epm.make_system(p, T, gdot, seed=1)
             t = time.perf_counter()
             res = run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=1e9))
             event_s = time.perf_counter() - t
             fixed = epm.make_system({**p, "integrator": "fixed"}, T, gdot, seed=2, state=system.get_state())
-            n = 2000
-            per_step = seconds_per(fixed.step, n)
+            per_step = seconds_per_step(fixed, 20_000)
             fixed_s = res.steps * per_step
             rows.append({"L": L, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
                          "steps": res.steps, "event_s": event_s, "fixed_step_us": per_step * 1e6,
@@ -80,13 +93,14 @@ def main():
     ap.add_argument("--sizes", type=int, nargs="+", default=[128, 256, 512])
     ap.add_argument("--rates", type=float, nargs="+", default=[1e-3, 1e-4, 1e-5])
     ap.add_argument("--L", type=int, default=128, help="lattice of the speed-up runs")
-    ap.add_argument("--rel-err", type=float, default=3e-3)
+    ap.add_argument("--dt", type=float, default=SCENE_DT, help="time step of the speed-up runs (the scenes')")
+    ap.add_argument("--rel-err", type=float, default=3e-3, help="steady-state accuracy of the speed-up runs")
     ap.add_argument("--out", default="results/benchmarks/bench_epm")
     args = ap.parse_args()
     fixed = pd.DataFrame([fixed_step_row(L, T) for L in args.sizes for T in (0.0, 0.01)])
     print(fixed.to_markdown(index=False, floatfmt=".3g"))
     print()
-    speed = pd.DataFrame(speedup_rows(args.L, args.rates, [0.0, 0.01], args.rel_err))
+    speed = pd.DataFrame(speedup_rows(args.L, args.rates, [0.0, 0.01], args.rel_err, args.dt))
     print(speed.to_markdown(index=False, floatfmt=".3g"))
     write_parquet(fixed, f"{args.out}_fixed_step.parquet")
     write_parquet(speed, f"{args.out}_speedup.parquet")

@@ -159,3 +159,47 @@ def test_finite_events_need_the_fixed_step_integrator():
         epm.make_system(params(events="finite", integrator="event"), 0.0, 1e-3, seed=1)
     assert epm.check_params(params(events="finite", integrator="event"))
     assert epm.check_params(params(events="finite", dt=0.6)) and not epm.check_params(params(events="finite"))
+
+
+def test_advance_ends_after_more_single_steps_than_a_sample():
+    """Regression: ``step`` called more than ``sample_steps`` times overfilled the current
+    sample, and ``advance`` never ended (it waited for the fill to equal sample_steps). The
+    overfilled sample is now the mean over all its steps, the next ones are whole, and the
+    integrators are still one chain at T = 0."""
+    out = {}
+    for integrator in ("fixed", "event"):
+        system = epm.make_system(params(L=16, integrator=integrator), 0.0, 1e-2, seed=1)
+        extra = system.sample_steps + 5
+        recorded = []
+        for _ in range(extra):
+            recorded.append(system.mean_stress + system.v / 2)  # the step's mean, without its plastic part
+            system.step()
+        out[integrator] = system.advance(3)
+        assert system.steps == extra + 2 * system.sample_steps
+        assert out[integrator][0] == pytest.approx(np.mean(recorded), rel=1e-12)
+    assert np.array_equal(out["fixed"], out["event"])
+
+
+def test_real_space_and_fft_updates_agree():
+    """A step with a few sources updates in real space (the propagator G_ij = real[(i - j) mod
+    L]), one with more by the FFT pair: the two give the same stresses to rounding."""
+    L = 16
+    system = quiet_system(L)
+    rng = np.random.default_rng(3)
+    s0 = rng.uniform(-0.5, 0.5, system.N)
+    idx = np.array([3, 40, 77, 200, 255], dtype=np.int64)
+    src = np.zeros(system.N)
+    src[idx] = rng.uniform(0.5, 1.5, idx.size)
+    fields = []
+    for k_real in (idx.size, 0):
+        s = s0.copy()
+        system._src[:] = src
+        fft = system.fft
+        total, used_fft = epm._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
+                                         fft._reals, fft._kernel, system._field)  # fmt: skip
+        assert used_fft == (k_real == 0) and total == pytest.approx(math.fsum(s), abs=1e-12)
+        fields.append(s)
+    np.testing.assert_allclose(fields[0], fields[1], rtol=0, atol=1e-13)
+    G = eshelby_kernel(L, q0=-1.0)
+    np.testing.assert_allclose(fields[0] - s0, np.fft.irfft2(G * np.fft.rfft2(src.reshape(L, L)), s=(L, L)).reshape(-1),
+                               rtol=0, atol=1e-13)  # fmt: skip

@@ -134,8 +134,8 @@ def test_point_results_carry_their_provenance(ci_run):
     assert len(point) == 1
     required = {
         "sigma", "sigma_err", "n_eff", "t_transient", "t_sim", "steps", "wall_s", "cpu_s", "seed", "rng_keys",
-        "yielding_version", "stop_reason", "tau_int", "T", "gdot", "potential", "k0", "a", "b", "H", "eps", "dt",
-        "target_rel_err", "t_max", "scene",
+        "yielding_version", "yielding_source", "stop_reason", "tau_int", "T", "gdot", "potential", "k0", "a", "b",
+        "H", "eps", "dt", "target_rel_err", "t_max", "scene",
     }  # fmt: skip
     assert required <= set(point.columns)
     row = point.iloc[0]

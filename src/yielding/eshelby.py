@@ -10,11 +10,24 @@ with ``q = 2 pi k / L`` on the FFT frequency grid (``numpy.fft.fftfreq``), array
 ``qx <-> qy``, ``qx -> -qx`` and ``qy -> -qy``, and the elastic field of ``e`` is
 ``(G * e)_i = IFFT(G_q FFT(e)_q)_i``: the Hamiltonian model uses ``q0 = 0`` (the field has
 zero mean), the elasto-plastic model ``q0 = -kappa``.
+
+The transforms are FFTW plans made once on aligned buffers, from the FFTW library that pyFFTW
+ships: pyFFTW's own plan objects (:meth:`EshelbyFFT.fft_pair`), and raw plans of the same
+problems (from the same wisdom) that compiled code executes without returning to Python
+(:func:`convolve`, called by :meth:`EshelbyFFT.apply` and by the models' Numba loops).
 """
 
+import ctypes
+import ctypes.util
+import glob
+import os
+import sys
+import weakref
+
+import llvmlite.binding
 import numpy as np
 import pyfftw
-from numba import njit
+from numba import njit, types
 
 FORMS = ("continuum", "lattice")
 
@@ -48,40 +61,75 @@ def elastic_field_numpy(e: np.ndarray, G: np.ndarray) -> np.ndarray:
     return np.fft.irfft2(G * np.fft.rfft2(e), s=e.shape)
 
 
+def _fftw_library() -> ctypes.CDLL:
+    """The double-precision FFTW that pyFFTW uses (its bundled copy, else the system's), its
+    symbols made visible to Numba's linker."""
+    here = [os.path.join(os.path.dirname(pyfftw.__file__), os.pardir, "pyfftw.libs", "libfftw3-*.so*"),  # wheel
+            os.path.join(sys.prefix, "lib", "libfftw3.so*")]  # conda  # fmt: skip
+    found = [path for pattern in here for path in sorted(glob.glob(pattern))]
+    path = found[0] if found else ctypes.util.find_library("fftw3")
+    if path is None:
+        raise ImportError("eshelby: the FFTW library (libfftw3) is not found")
+    llvmlite.binding.load_library_permanently(path)
+    lib = ctypes.CDLL(path)
+    for name in ("fftw_plan_dft_r2c_2d", "fftw_plan_dft_c2r_2d"):
+        getattr(lib, name).restype = ctypes.c_void_p
+        getattr(lib, name).argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint]
+    lib.fftw_destroy_plan.argtypes = [ctypes.c_void_p]
+    return lib
+
+
+_FFTW = _fftw_library()
+_FFTW_MEASURE = 0
+_execute = types.ExternalFunction("fftw_execute", types.void(types.intp))  # a plan, passed as its address
+
+
 @njit(cache=True)
-def _multiply(spectrum, kernel):
-    """``spectrum *= kernel`` on the interleaved (re, im) reals of the spectrum."""
-    for i in range(spectrum.size):
+def convolve(plans, spectrum, kernel):
+    """``field <- IFFT(G_q FFT(source))`` by the raw plans ``(forward, inverse)`` of an
+    :class:`EshelbyFFT` (its ``plans``, ``_reals`` and ``_kernel``), from compiled code."""
+    _execute(plans[0])
+    for i in range(spectrum.size):  # spectrum *= kernel on the interleaved (re, im) reals
         spectrum[i] *= kernel[i]
+    _execute(plans[1])
+
+
+def _destroy_plans(*plans) -> None:
+    for plan in plans:
+        _FFTW.fftw_destroy_plan(plan)
 
 
 class EshelbyFFT:
-    """``field <- IFFT(G_q FFT(source))`` with pyFFTW plans made once, on aligned buffers.
+    """``field <- IFFT(G_q FFT(source))`` with FFTW plans made once (one thread, FFTW_MEASURE),
+    on aligned buffers.
 
     ``source`` and ``field`` are the plans' own real arrays (write into ``source``, read
     ``field``); the 1/N of the inverse transform is folded into the kernel, and nothing is
-    allocated per call.
+    allocated per call. ``real`` is the real-space propagator, ``G_ij = real[(i - j) mod L]``
+    (both axes), for updates by a few sources.
     """
 
-    def __init__(self, G: np.ndarray, L: int, threads: int = 1, flags=("FFTW_MEASURE",)):
+    def __init__(self, G: np.ndarray, L: int):
         self.L = L
         self.source = pyfftw.empty_aligned((L, L), dtype="float64")
         self.field = pyfftw.empty_aligned((L, L), dtype="float64")
         self._spectrum = pyfftw.empty_aligned((L, L // 2 + 1), dtype="complex128")
-        self._forward = pyfftw.FFTW(self.source, self._spectrum, axes=(0, 1), flags=flags, threads=threads)
-        self._inverse = pyfftw.FFTW(
-            self._spectrum, self.field, axes=(0, 1), direction="FFTW_BACKWARD", flags=flags, threads=threads
-        )
+        self._forward = pyfftw.FFTW(self.source, self._spectrum, axes=(0, 1), flags=("FFTW_MEASURE",))
+        self._inverse = pyfftw.FFTW(self._spectrum, self.field, axes=(0, 1), direction="FFTW_BACKWARD",
+                                    flags=("FFTW_MEASURE",))  # fmt: skip
+        forward = _FFTW.fftw_plan_dft_r2c_2d(L, L, self.source.ctypes.data, self._spectrum.ctypes.data, _FFTW_MEASURE)
+        inverse = _FFTW.fftw_plan_dft_c2r_2d(L, L, self._spectrum.ctypes.data, self.field.ctypes.data, _FFTW_MEASURE)
+        self.plans = np.array([forward, inverse], dtype=np.intp)
+        self._finalizer = weakref.finalize(self, _destroy_plans, forward, inverse)
         self._reals = self._spectrum.view(np.float64).reshape(-1)
         self._kernel = np.repeat(G / (L * L), 2, axis=1).reshape(-1)  # one factor for re and im
+        self.real = np.fft.irfft2(G, s=(L, L))
         self.source[:] = 0.0
         self.field[:] = 0.0
 
     def apply(self) -> np.ndarray:
         """Compute the field of the current ``source``; returns ``field``."""
-        self._forward.execute()
-        _multiply(self._reals, self._kernel)
-        self._inverse.execute()
+        convolve(self.plans, self._reals, self._kernel)
         return self.field
 
     def fft_pair(self) -> None:

@@ -19,9 +19,13 @@ in a step (never evaluated at T = 0). Two kinds of event:
 One step of the fixed-step integrator: load every site by ``mu gdot dt`` (a global offset,
 ``sigma_i = s_i + load``); decide the activations; record the mean stress averaged over the
 step (the loading ramp, ``mean(s) + (k - 1/2) mu gdot dt`` in step k); release
-(instantaneous) or relax and deactivate (finite) through one FFT pair, none if no site is
-active. For instantaneous events dt is physical: one generation of an avalanche takes a
-step, so it sets how fast avalanches run against the loading.
+(instantaneous) or relax and deactivate (finite), none if no site is active: with ``k``
+sources, by one FFT pair, or for ``k`` up to a crossover (a few, a function of L) in real
+space with the propagator ``G_ij = G[(i - j) mod L]`` at ``O(k N)``; both integrators take
+the same choice, so they remain one chain. For instantaneous events dt is physical: one
+generation of an avalanche takes a step, so it sets how fast avalanches run against the
+loading. The whole loop of steps for a call of ``advance`` runs compiled (the FFTs
+included, by FFTW plans called from Numba).
 
 Thermal activations are sampled exactly at low cost: a site within ``x_cut = (CUT T)^(1/alpha)``
 of its threshold draws its own uniform; the others, whose rates are below ``e^-CUT``, are
@@ -32,16 +36,21 @@ The event-driven integrator (instantaneous events) runs the same Markov chain bu
 quiet steps between avalanches exactly: the next athermal activation is ``ceil(x_min / (mu
 gdot dt))`` steps away, and the first thermal one is found by thinning each site's
 Bernoulli sequence under its largest probability in the stretch, processing candidates in
-step order. Avalanches proceed step by step as in the fixed-step integrator.
+step order. Avalanches proceed step by step as in the fixed-step integrator. Where quiet
+runs are short (at high T activations come almost every step) finding a stretch costs more
+than stepping through it: the integrator then takes fixed steps, choosing by a running mean
+of the quiet runs it has seen, which depends on the chain's past only and so leaves its law
+unchanged.
 """
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
 from ..errors import NonFiniteState
-from ..eshelby import EshelbyFFT, eshelby_kernel, self_term
+from ..eshelby import EshelbyFFT, convolve, eshelby_kernel
 from ..noise import point_rng
 
 EVENTS = ("instantaneous", "finite")
@@ -50,6 +59,8 @@ DRIVE = "gdot"
 OBSERVABLE = "sigma"
 CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CUT: thinned
 QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch
+RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
+RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
 
 
 @njit(cache=True, inline="always")
@@ -88,45 +99,99 @@ def _activate(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, thermal, mar
 
 
 @njit(cache=True)
-def _release_source(s, load, marks, g0, src):
-    """Plastic strain of the yielding sites, ``sigma_i / g0`` (instantaneous events)."""
-    for i in range(s.size):
-        src[i] = (s[i] + load) / g0 if marks[i] else 0.0
+def _marked(marks, idx):
+    """The marked sites into ``idx``, increasing; returns how many. Eight marks at a time:
+    marks are rare, and a word of none costs one test."""
+    words = marks.view(np.uint8)[: marks.size - marks.size % 8].view(np.uint64)
+    k = 0
+    for w in range(words.size):
+        if words[w]:
+            for i in range(8 * w, 8 * w + 8):
+                idx[k] = i
+                k += np.int64(marks[i])
+    for i in range(8 * words.size, marks.size):
+        idx[k] = i
+        k += np.int64(marks[i])
+    return k
 
 
 @njit(cache=True)
-def _relax_source(s, load, active, marks, src, off, step, rng, q):
-    """Activate the marked sites, each for a Geometric(q) number of steps (its last step in
-    ``off``); plastic rate ``n_i sigma_i / tau`` (finite events, tau = 1). Returns how many
-    sites are active."""
-    count = 0
+def _sources(s, load, marks, active, off, step, rng, q, finite, g0, src, idx):
+    """The plastic sources of a step whose activations are in ``marks``: their sites in
+    ``idx[:k]`` (increasing), their values in ``src``, zero elsewhere; returns ``k``.
+    Instantaneous events: the plastic strain ``sigma_i / g0`` of the yielding sites (``src``
+    is zero outside them between steps). Finite: each marked site activates for a
+    Geometric(q) number of steps (its last step in ``off``), and every active site relaxes
+    at the plastic rate ``n_i sigma_i / tau`` (tau = 1)."""
+    k = _marked(marks, idx)
+    if not finite:
+        for j in range(k):
+            src[idx[j]] = (s[idx[j]] + load) / g0
+        return k
+    for j in range(k):
+        active[idx[j]] = True
+        off[idx[j]] = step + rng.geometric(q) - 1
+    k = 0
     for i in range(s.size):
-        if marks[i]:
-            active[i] = True
-            off[i] = step + rng.geometric(q) - 1
-        if active[i]:
-            src[i] = s[i] + load
-            count += 1
-        else:
-            src[i] = 0.0
-    return count
+        a = active[i]
+        src[i] = s[i] + load if a else 0.0
+        idx[k] = i  # a branch-free compaction of the active sites
+        k += np.int64(a)
+    return k
 
 
 @njit(cache=True)
-def _update(s, field, scale, marks, active, off, step, sy, rng, finite, y_min, y_scale):
-    """``s += scale * field``, then new thresholds: for the sites that just released
-    (instantaneous) or whose event ends with this step (finite). Returns sum(s)."""
-    total = 0.0
-    for i in range(s.size):
-        s[i] += scale * field[i]
-        total += s[i]
-        if finite:
-            if active[i] and off[i] <= step:
-                active[i] = False
-                sy[i] = y_min + y_scale * rng.standard_exponential()
-        elif marks[i]:
+def _sum(s):
+    """``sum(s)`` in four interleaved partial sums (no serial dependence: 4x faster, and fixed)."""
+    t0 = t1 = t2 = t3 = 0.0
+    m = s.size - s.size % 4
+    for i in range(0, m, 4):
+        t0 += s[i]
+        t1 += s[i + 1]
+        t2 += s[i + 2]
+        t3 += s[i + 3]
+    for i in range(m, s.size):
+        t0 += s[i]
+    return (t0 + t1) + (t2 + t3)
+
+
+@njit(cache=True)
+def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field):
+    """``s += scale G * src`` for the ``k`` sources ``idx[:k]``; returns ``(sum(s), FFT used)``.
+    Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator ``greal``; more by
+    one FFT pair of :func:`yielding.eshelby.convolve`."""
+    if k > k_real:
+        convolve(plans, spectrum, kernel)
+        for i in range(s.size):
+            s[i] += scale * field[i]
+        return _sum(s), True
+    L = greal.shape[0]
+    for j in range(k):
+        c = idx[j]
+        a = scale * src[c]
+        cy, cx = c // L, c % L
+        for y in range(L):
+            row = greal[(y - cy) % L]
+            base = y * L
+            for x in range(cx):
+                s[base + x] += a * row[L - cx + x]
+            for x in range(cx, L):
+                s[base + x] += a * row[x - cx]
+    return _sum(s), False
+
+
+@njit(cache=True)
+def _renew(sy, active, off, src, idx, k, step, rng, finite, y_min, y_scale):
+    """New thresholds after the update: for the sites that just released (instantaneous, and
+    their sources back to zero) or whose event ends with this step (finite)."""
+    for j in range(k):
+        i = idx[j]
+        if not finite:
             sy[i] = y_min + y_scale * rng.standard_exponential()
-    return total
+            src[i] = 0.0
+        elif off[i] <= step:
+            active[i] = False
+            sy[i] = y_min + y_scale * rng.standard_exponential()
 
 
 @njit(cache=True)
@@ -273,18 +338,134 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
 @njit(cache=True)
 def _record_quiet(sum_s, n, steps0, k, v, acc, fill, sample_steps, out):
     """Record the mean stress of ``k`` quiet steps after ``steps0`` (its time average over each
-    step, ``sum_s / n + (step - 1/2) v``), as the fixed-step integrator does (same sums, same
-    order); completed samples go to ``out``.
-    Returns ``(acc, fill, samples written)``."""
+    step, ``sum_s / n + (step - 1/2) v``), as a fixed step does (same sums, same order);
+    completed samples go to ``out``. Returns ``(acc, fill, samples written)``."""
     written = 0
     for j in range(1, k + 1):
         acc += sum_s / n + (steps0 + j - 0.5) * v
         fill += 1
-        if fill == sample_steps:
-            out[written] = acc / sample_steps
+        if fill >= sample_steps:
+            out[written] = acc / fill
             written += 1
             acc, fill = 0.0, 0
     return acc, fill, written
+
+
+class _Model(NamedTuple):
+    """The constants of a system, as its compiled loop reads them."""
+
+    T: float
+    alpha: float
+    dt: float
+    x_cut: float
+    p_cut: float
+    thermal: bool
+    finite: bool
+    event_driven: bool
+    g0: float
+    y_min: float
+    y_scale: float
+    q_off: float
+    v: float
+    k_real: int
+    sample_steps: int
+
+
+class _Arrays(NamedTuple):
+    """The arrays of a system (its state, its scratch, its propagator), as its compiled loop
+    reads them."""
+
+    s: np.ndarray
+    sy: np.ndarray
+    active: np.ndarray
+    off: np.ndarray
+    marks: np.ndarray
+    idx: np.ndarray
+    src: np.ndarray
+    field: np.ndarray
+    greal: np.ndarray
+    plans: np.ndarray
+    spectrum: np.ndarray
+    kernel: np.ndarray
+
+
+@njit(cache=True)
+def _plastic(m, a, rng, step, n_new, sum_s, events, ffts):
+    """The plastic part of step ``step``, whose ``n_new`` activations are in ``marks``.
+    Returns ``(sources, sum_s, events, ffts)``."""
+    load = step * m.v
+    k = _sources(a.s, load, a.marks, a.active, a.off, step, rng, m.q_off, m.finite, m.g0, a.src, a.idx)
+    if k:
+        scale = m.dt if m.finite else 1.0
+        sum_s, fft = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
+                                a.field)  # fmt: skip
+        ffts += fft
+        _renew(a.sy, a.active, a.off, a.src, a.idx, k, step, rng, m.finite, m.y_min, m.y_scale)
+    return k, sum_s, events + n_new, ffts
+
+
+@njit(cache=True)
+def _run(m, a, rng, counters, n_samples, out, max_steps):
+    """The compiled loop: steps (and, event-driven, quiet stretches) until ``n_samples``
+    samples are in ``out``, or with ``max_steps >= 0`` exactly that many full steps. ``counters`` are the
+    system's ``(steps, sum_s, events, ffts, acc, fill, quiet, run, streak)``; returns
+    ``(counters, samples written, activations in the last full step)``.
+
+    Event-driven, a quiet stretch replaces the fixed steps from a quiet state when the
+    quiet run expected there (``run``, a running mean of the steps from a quiet state to its
+    first activation, ``streak`` counting the current one) is at least ``RUN_MIN`` steps:
+    shorter ones cost more to find than to step through. The choice depends on the chain's
+    past only, and both give the next steps' law, so it leaves the chain's law unchanged.
+    """
+    steps, sum_s, events, ffts, acc, fill, quiet, run, streak = counters
+    n = a.s.size
+    done, full, n_new = 0, 0, 0
+    while True:
+        if fill >= m.sample_steps and done < n_samples:  # >=: single steps may overfill a sample
+            out[done] = acc / fill
+            done += 1
+            acc, fill = 0.0, 0
+        if full == max_steps or (max_steps < 0 and done == n_samples):
+            break
+        was_quiet = quiet
+        if m.event_driven and quiet and run >= RUN_MIN and max_steps < 0:
+            cap = m.sample_steps * (n_samples - done) - fill
+            k, kind = _quiet_stretch(a.s, a.sy, steps, m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal,
+                                     cap, a.marks)  # fmt: skip
+            q = k if kind == QUIET else k - 1
+            acc, fill, written = _record_quiet(sum_s, n, steps, q, m.v, acc, fill, m.sample_steps, out[done:])
+            done += written
+            steps += q
+            streak += q
+            if kind == QUIET:
+                continue
+            if kind == THERMAL:
+                steps += 1
+                acc += sum_s / n + (steps - 0.5) * m.v
+                fill += 1
+                n_new = 0
+                for i in range(n):
+                    n_new += np.int64(a.marks[i])
+                k, sum_s, events, ffts = _plastic(m, a, rng, steps, n_new, sum_s, events, ffts)
+                quiet = k == 0
+                streak += 1
+                run += (streak - run) * RUN_WEIGHT
+                streak = 0
+                continue
+        steps += 1  # a full fixed step: activations, the mean over the step, the plastic part
+        full += 1
+        n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal,
+                          a.marks)  # fmt: skip
+        acc += sum_s / n + (steps - 0.5) * m.v
+        fill += 1
+        k, sum_s, events, ffts = _plastic(m, a, rng, steps, n_new, sum_s, events, ffts)
+        quiet = k == 0
+        if was_quiet:
+            streak += 1
+            if n_new:
+                run += (streak - run) * RUN_WEIGHT
+                streak = 0
+    return (steps, sum_s, events, ffts, acc, fill, quiet, run, streak), done, n_new
 
 
 class EPMSystem:
@@ -292,6 +473,7 @@ class EPMSystem:
 
     Stresses are ``s_i + steps * v`` with ``v = mu gdot dt``: the uniform loading is a global
     offset, computed the same way by both integrators, so that at T = 0 they are one chain.
+    All mutable state is in attributes (the checkpoint takes every array and scalar).
     """
 
     drive = DRIVE
@@ -310,8 +492,8 @@ class EPMSystem:
         if self.event_driven and self.finite:
             raise ValueError("epm: the event-driven integrator needs instantaneous events")
         G = eshelby_kernel(L, params["kernel"], q0=-float(params["kappa"]))
-        self.g0 = -self_term(G, L)
         self.fft = EshelbyFFT(G, L)
+        self.g0 = -float(self.fft.real[0, 0])  # the self term
         self._src = self.fft.source.reshape(-1)
         self._field = self.fft.field.reshape(-1)
         self.y_min, self.y_scale = float(params["y_min"]), float(params["y_scale"])
@@ -321,6 +503,7 @@ class EPMSystem:
         self.q_off = -math.expm1(-self.dt / float(params["tau_off"]))
         self.v = self.gdot * self.dt  # loading per step (mu = 1)
         self.marks = np.zeros(self.N, dtype=np.bool_)
+        self._idx = np.zeros(self.N, dtype=np.int64)
         if state is None:
             self.s = np.zeros(self.N)
             self.sy = self.y_min + self.y_scale * rng.standard_exponential(self.N)
@@ -335,7 +518,11 @@ class EPMSystem:
         strain = 0.01  # a sample spans a strain of 0.01, and at least a unit of time
         self.sample_steps = max(1, round(max(1.0, strain / self.gdot if self.gdot > 0 else 1.0) / self.dt))
         self._acc, self._fill = 0.0, 0
-        self._quiet = False  # no site activated in the last step: a quiet stretch may follow
+        self._quiet = False  # no site active after the last step: a quiet stretch may follow
+        self._run, self._streak = float(RUN_MIN), 0  # quiet runs: their running mean, the current one
+        self._model = _Model(self.T, self.alpha, self.dt, self.x_cut, self.p_cut, self.thermal, self.finite,
+                             self.event_driven, self.g0, self.y_min, self.y_scale, self.q_off, self.v,
+                             real_space_sources(L), self.sample_steps)  # fmt: skip
 
     @property
     def time(self) -> float:
@@ -349,70 +536,27 @@ class EPMSystem:
     def mean_stress(self) -> float:
         return self.sum_s / self.N + self.steps * self.v
 
+    def _compiled(self, n_samples: int, out: np.ndarray, max_steps: int) -> tuple[int, int]:
+        fft = self.fft
+        arrays = _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._src, self._field,
+                         fft.real, fft.plans, fft._reals, fft._kernel)  # fmt: skip
+        counters = (self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet, self._run,
+                    self._streak)  # fmt: skip
+        counters, done, n_new = _run(self._model, arrays, self.rng, counters, n_samples, out, max_steps)
+        (self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet, self._run,
+         self._streak) = counters  # fmt: skip
+        return done, n_new
+
     def step(self) -> int:
         """One full fixed step; returns how many sites activated in it. Records the mean
-        stress averaged over the step: its loading ramp before the plastic update at its end."""
-        self.steps += 1
-        n = _activate(self.s, self.sy, self.active, self.load, self.rng, self.T, self.alpha, self.dt,
-                      self.x_cut, self.p_cut, self.thermal, self.marks)  # fmt: skip
-        self._record()
-        self._plastic(n)
-        return n
-
-    def _record(self) -> None:
-        self._acc += self.sum_s / self.N + (self.steps - 0.5) * self.v
-        self._fill += 1
-
-    def _plastic(self, n_new: int) -> None:
-        """The plastic part of the current step, whose activations are in ``marks``."""
-        self.events += n_new
-        load = self.load
-        if self.finite:
-            if not _relax_source(self.s, load, self.active, self.marks, self._src, self.off, self.steps, self.rng,
-                                 self.q_off):  # fmt: skip
-                return
-            scale = self.dt
-        elif n_new:
-            _release_source(self.s, load, self.marks, self.g0, self._src)
-            scale = 1.0
-        else:
-            return
-        self.fft.apply()
-        self.ffts += 1
-        self.sum_s = _update(self.s, self._field, scale, self.marks, self.active, self.off, self.steps, self.sy,
-                             self.rng, self.finite, self.y_min, self.y_scale)  # fmt: skip
+        stress averaged over the step into the current sample (``advance`` completes it)."""
+        return self._compiled(0, np.empty(0), 1)[1]
 
     def advance(self, n_samples: int) -> np.ndarray:
-        """``n_samples`` means of the mean stress, each over ``sample_steps`` steps."""
+        """``n_samples`` means of the mean stress, each over ``sample_steps`` steps (a sample
+        overfilled by single ``step`` calls is the mean over all its steps)."""
         out = np.empty(n_samples)
-        done = 0
-        while done < n_samples:
-            if self.event_driven and self._quiet:
-                cap = self.sample_steps * (n_samples - done) - self._fill
-                k, kind = _quiet_stretch(self.s, self.sy, self.steps, self.v, self.rng, self.T, self.alpha,
-                                         self.dt, self.x_cut, self.p_cut, self.thermal, cap, self.marks)  # fmt: skip
-                quiet = k if kind == QUIET else k - 1
-                self._acc, self._fill, written = _record_quiet(
-                    self.sum_s, self.N, self.steps, quiet, self.v, self._acc, self._fill, self.sample_steps, out[done:]
-                )
-                done += written
-                self.steps += quiet
-                if kind == QUIET:
-                    continue
-                if kind == THERMAL:
-                    self.steps += 1
-                    self._record()
-                    n = int(self.marks.sum())
-                    self._plastic(n)
-                else:
-                    n = self.step()
-            else:
-                n = self.step()
-            self._quiet = n == 0 and not (self.finite and self.active.any())
-            if self._fill == self.sample_steps:
-                out[done] = self._acc / self.sample_steps
-                done += 1
-                self._acc, self._fill = 0.0, 0
+        self._compiled(n_samples, out, -1)
         if not math.isfinite(self.sum_s):  # any non-finite stress makes the running sum non-finite
             self._non_finite()
         return out
@@ -441,6 +585,14 @@ class EPMSystem:
         self.off = np.array(state["steps_left"], dtype=np.int64)
         self.steps = 0
         self.sum_s = float(self.s.sum())  # the running sum must describe the new stresses
+
+
+def real_space_sources(L: int) -> int:
+    """The most sources a step updates in real space (``O(k N)``) rather than by an FFT pair:
+    about where one source in real space costs as much as the FFT pair (measured: 4.1, 4.7,
+    6.7, 8.2 sources at L = 64, 128, 256, 512). A function of L only, so that a run does not
+    depend on the machine."""
+    return max(1, int(math.log2(L)) - 2)
 
 
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> EPMSystem:
