@@ -203,3 +203,20 @@ def test_real_space_and_fft_updates_agree():
     G = eshelby_kernel(L, q0=-1.0)
     np.testing.assert_allclose(fields[0] - s0, np.fft.irfft2(G * np.fft.rfft2(src.reshape(L, L)), s=(L, L)).reshape(-1),
                                rtol=0, atol=1e-13)  # fmt: skip
+
+
+def test_fixed_step_relaxation_converges_as_dt_goes_to_zero():
+    """A lone finite event relaxes its site as ``dsigma/dt = -g0 sigma``: the fixed-step
+    integrator's Euler steps give ``(1 - g0 dt)^n``, whose error against ``exp(-g0 t)`` at
+    t = 1 is first order in dt (it halves as dt halves) and below 1 % at dt = 0.0125."""
+    errors = []
+    for dt in (0.1, 0.05, 0.025, 0.0125):
+        system = quiet_system(16, events="finite", dt=dt, tau_off=1e9, integrator="fixed")
+        system.active[37], system.off[37], system.s[37] = True, 1 << 60, 1.0
+        system.sum_s = system.s.sum()
+        for _ in range(round(1.0 / dt)):
+            system.step()
+        errors.append(abs(system.s[37] - math.exp(-system.g0)))
+    ratios = np.array(errors[:-1]) / np.array(errors[1:])
+    assert np.all((ratios > 1.8) & (ratios < 2.2)), ratios
+    assert errors[-1] < 0.01 * math.exp(-system.g0)
