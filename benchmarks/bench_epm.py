@@ -9,9 +9,12 @@
    the scenes' dt): both integrators run the same Markov chain (bit for bit at T = 0), so
    a fixed-step run to the same target takes the event-driven run's steps at the
    fixed-step cost per step, measured from the same state.
+3. With ``--crossover`` only: an avalanche step's update by one source in real space
+   against by the FFT pair, at L = 64 to 512, beside the rule the model uses.
 
     python benchmarks/bench_epm.py [--sizes 128 256 512] [--rates 1e-3 1e-4 1e-5] [--L 128]
                                    [--dt 0.1] [--rel-err 3e-3]
+    python benchmarks/bench_epm.py --crossover
 """
 
 import argparse
@@ -70,6 +73,24 @@ def fixed_step_row(L: int, T: float) -> dict:
             "step_over_floor": step / (pair + naive)}  # fmt: skip
 
 
+def crossover_row(L: int) -> dict:
+    """An avalanche step's update by one source in real space against by the FFT pair: their
+    ratio is how many sources real space can take before the pair is cheaper."""
+    system = epm.make_system({**DEFAULTS, "L": L}, 0.0, 1e-3, seed=1)
+    c = L * L // 2 + L // 3
+    system._idx[0], system._src[c] = c, 1e-3
+    fft = system.fft
+
+    def update(k_real):
+        epm._propagate(system.s, system._src, system._idx, 1, 1.0, fft.real, k_real, fft.plans, fft.spectrum_reals,
+                       fft.kernel_reals, system._field)  # fmt: skip
+
+    n = max(20, 2_000_000 // L**2)
+    real, pair = seconds_per(lambda: update(1), n), seconds_per(lambda: update(0), n)
+    return {"L": L, "one_source_real_us": real * 1e6, "fft_update_us": pair * 1e6, "crossover_sources": pair / real,
+            "real_space_sources": epm.real_space_sources(L)}  # fmt: skip
+
+
 def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
     rows = []
     for T in T_values:
@@ -96,7 +117,11 @@ def main():
     ap.add_argument("--dt", type=float, default=SCENE_DT, help="time step of the speed-up runs (the scenes')")
     ap.add_argument("--rel-err", type=float, default=3e-3, help="steady-state accuracy of the speed-up runs")
     ap.add_argument("--out", default="results/benchmarks/bench_epm")
+    ap.add_argument("--crossover", action="store_true", help="only the real-space / FFT crossover, at L = 64 to 512")
     args = ap.parse_args()
+    if args.crossover:
+        print(pd.DataFrame([crossover_row(L) for L in (64, 128, 256, 512)]).to_markdown(index=False, floatfmt=".3g"))
+        return
     fixed = pd.DataFrame([fixed_step_row(L, T) for L in args.sizes for T in (0.0, 0.01)])
     print(fixed.to_markdown(index=False, floatfmt=".3g"))
     print()

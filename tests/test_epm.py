@@ -196,7 +196,7 @@ def test_real_space_and_fft_updates_agree():
         system._src[:] = src
         fft = system.fft
         total, used_fft = epm._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
-                                         fft._reals, fft._kernel, system._field)  # fmt: skip
+                                         fft.spectrum_reals, fft.kernel_reals, system._field)  # fmt: skip
         assert used_fft == (k_real == 0) and total == pytest.approx(math.fsum(s), abs=1e-12)
         fields.append(s)
     np.testing.assert_allclose(fields[0], fields[1], rtol=0, atol=1e-13)

@@ -489,13 +489,13 @@ def test_state_arrays_are_float64():
     assert all(out[k].dtype == np.float64 for k in ("sigma", "spring", "u", "d"))
     lattice = hm.make_system(hm_params(), 0.01, 0.8, seed=1)
     lattice.advance(1)
-    for arr in (lattice.e, lattice.el, lattice.er, lattice._field, lattice._noise, lattice.fft._kernel):
+    for arr in (lattice.e, lattice.el, lattice.er, lattice._field, lattice._noise, lattice.fft.kernel_reals):
         assert arr.dtype == np.float64
     assert lattice.fft._spectrum.dtype == np.complex128 and lattice.k.dtype == np.int64
     assert all(v.dtype == np.float64 for k, v in lattice.get_state().items() if k in ("e", "el", "er"))
     elastic = epm.make_system(epm_params(), 0.01, 1e-2, seed=1)
     assert elastic.advance(2).dtype == np.float64
-    for arr in (elastic.s, elastic.sy, elastic._src, elastic._field, elastic.fft._kernel):
+    for arr in (elastic.s, elastic.sy, elastic._src, elastic._field, elastic.fft.kernel_reals):
         assert arr.dtype == np.float64
     assert elastic.fft._spectrum.dtype == np.complex128
     assert elastic.get_state()["sigma"].dtype == np.float64

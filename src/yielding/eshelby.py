@@ -87,7 +87,7 @@ _execute = types.ExternalFunction("fftw_execute", types.void(types.intp))  # a p
 @njit(cache=True)
 def convolve(plans, spectrum, kernel):
     """``field <- IFFT(G_q FFT(source))`` by the raw plans ``(forward, inverse)`` of an
-    :class:`EshelbyFFT` (its ``plans``, ``_reals`` and ``_kernel``), from compiled code."""
+    :class:`EshelbyFFT` (its ``plans``, ``spectrum_reals`` and ``kernel_reals``), from compiled code."""
     _execute(plans[0])
     for i in range(spectrum.size):  # spectrum *= kernel on the interleaved (re, im) reals
         spectrum[i] *= kernel[i]
@@ -121,15 +121,15 @@ class EshelbyFFT:
         inverse = _FFTW.fftw_plan_dft_c2r_2d(L, L, self._spectrum.ctypes.data, self.field.ctypes.data, _FFTW_MEASURE)
         self.plans = np.array([forward, inverse], dtype=np.intp)
         self._finalizer = weakref.finalize(self, _destroy_plans, forward, inverse)
-        self._reals = self._spectrum.view(np.float64).reshape(-1)
-        self._kernel = np.repeat(G / (L * L), 2, axis=1).reshape(-1)  # one factor for re and im
+        self.spectrum_reals = self._spectrum.view(np.float64).reshape(-1)
+        self.kernel_reals = np.repeat(G / (L * L), 2, axis=1).reshape(-1)  # one factor for re and im
         self.real = np.fft.irfft2(G, s=(L, L))
         self.source[:] = 0.0
         self.field[:] = 0.0
 
     def apply(self) -> np.ndarray:
         """Compute the field of the current ``source``; returns ``field``."""
-        convolve(self.plans, self._reals, self._kernel)
+        convolve(self.plans, self.spectrum_reals, self.kernel_reals)
         return self.field
 
     def fft_pair(self) -> None:

@@ -390,9 +390,9 @@ class _Arrays(NamedTuple):
 
 
 @njit(cache=True)
-def _plastic(m, a, rng, step, n_new, sum_s, events, ffts):
-    """The plastic part of step ``step``, whose ``n_new`` activations are in ``marks``.
-    Returns ``(sources, sum_s, events, ffts)``."""
+def _plastic(m, a, rng, step, sum_s, ffts):
+    """The plastic part of step ``step``, whose activations are in ``marks``.
+    Returns ``(sources, sum_s, ffts)``; for instantaneous events the sources are the activations."""
     load = step * m.v
     k = _sources(a.s, load, a.marks, a.active, a.off, step, rng, m.q_off, m.finite, m.g0, a.src, a.idx)
     if k:
@@ -401,7 +401,7 @@ def _plastic(m, a, rng, step, n_new, sum_s, events, ffts):
                                 a.field)  # fmt: skip
         ffts += fft
         _renew(a.sy, a.active, a.off, a.src, a.idx, k, step, rng, m.finite, m.y_min, m.y_scale)
-    return k, sum_s, events + n_new, ffts
+    return k, sum_s, ffts
 
 
 @njit(cache=True)
@@ -443,10 +443,8 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                 steps += 1
                 acc += sum_s / n + (steps - 0.5) * m.v
                 fill += 1
-                n_new = 0
-                for i in range(n):
-                    n_new += np.int64(a.marks[i])
-                k, sum_s, events, ffts = _plastic(m, a, rng, steps, n_new, sum_s, events, ffts)
+                k, sum_s, ffts = _plastic(m, a, rng, steps, sum_s, ffts)
+                events += k  # instantaneous events: each marked site is a source
                 quiet = k == 0
                 streak += 1
                 run += (streak - run) * RUN_WEIGHT
@@ -458,7 +456,8 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                           a.marks)  # fmt: skip
         acc += sum_s / n + (steps - 0.5) * m.v
         fill += 1
-        k, sum_s, events, ffts = _plastic(m, a, rng, steps, n_new, sum_s, events, ffts)
+        k, sum_s, ffts = _plastic(m, a, rng, steps, sum_s, ffts)
+        events += n_new
         quiet = k == 0
         if was_quiet:
             streak += 1
@@ -539,7 +538,7 @@ class EPMSystem:
     def _compiled(self, n_samples: int, out: np.ndarray, max_steps: int) -> tuple[int, int]:
         fft = self.fft
         arrays = _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._src, self._field,
-                         fft.real, fft.plans, fft._reals, fft._kernel)  # fmt: skip
+                         fft.real, fft.plans, fft.spectrum_reals, fft.kernel_reals)  # fmt: skip
         counters = (self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet, self._run,
                     self._streak)  # fmt: skip
         counters, done, n_new = _run(self._model, arrays, self.rng, counters, n_samples, out, max_steps)
@@ -589,9 +588,9 @@ class EPMSystem:
 
 def real_space_sources(L: int) -> int:
     """The most sources a step updates in real space (``O(k N)``) rather than by an FFT pair:
-    about where one source in real space costs as much as the FFT pair (measured: 4.1, 4.7,
-    6.7, 8.2 sources at L = 64, 128, 256, 512). A function of L only, so that a run does not
-    depend on the machine."""
+    about where k sources in real space cost as much as the pair (``python
+    benchmarks/bench_epm.py --crossover``). A function of L only, so that a run does not depend
+    on the machine."""
     return max(1, int(math.log2(L)) - 2)
 
 
@@ -610,7 +609,7 @@ def check_params(params: dict) -> list[tuple[str, object, str]]:
     return []
 
 
-# Seconds per site per step of the fixed-step integrator, measured by benchmarks/bench_epm.py.
+# Nanoseconds per site per step of the fixed-step integrator, rounded up from benchmarks/bench_epm.py.
 NS_PER_SITE_STEP = 20.0
 STARTUP_SECONDS = 30.0
 

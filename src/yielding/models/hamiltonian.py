@@ -18,11 +18,12 @@ interval [e_l, e_r), with ``e0 = (e_l + e_r)/2`` and ``Delta = e_r - e_l``:
 with the amplitude ``A`` (1 in SPEC 1a; exposed because the paper's sigma_c cannot come
 from the literal smooth form, whose sigma_c is at most A max(Delta)/(2 pi) = A/pi).
 
-A step is: forward FFT of e, multiply by ``G_q / N``, inverse FFT (pyFFTW plans made once),
-then one fused Numba pass over the sites for the force, the Euler update, the thermal noise,
-the interval bookkeeping (a loop, as a site may cross several intervals in one step) and the
-sum of f for the strain rate. The thermal normals are drawn in bulk, several steps at a
-time, from the point's ``numpy.random.Generator``. At T = 0 the pass draws nothing and instead records
+A step is: forward FFT of e, multiply by ``G_q / N``, inverse FFT (FFTW plans made once:
+:class:`yielding.eshelby.EshelbyFFT`), then one fused Numba pass over the sites for the
+force, the Euler update, the thermal noise, the interval bookkeeping (a loop, as a site may
+cross several intervals in one step) and the sum of f for the strain rate. The thermal
+normals are drawn in bulk, several steps at a time, from the point's
+``numpy.random.Generator``. At T = 0 the pass draws nothing and instead records
 ``sum_i (de_i/dt)^2``: when its root falls below ``ARREST_RATE`` in every step of a sample, the finite system
 has stopped (gdot = 0 exactly in the long run) and the point is recorded as arrested.
 (The pass sums ``(de/dt)^2`` over sites rather than taking a maximum, which would keep it
