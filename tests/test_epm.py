@@ -100,6 +100,59 @@ def test_arrhenius_waiting_times(alpha, sampler, path):
     assert geometric_fit_pvalue(k, p) > 1e-3  # the whole law, not only its mean
 
 
+@pytest.mark.parametrize("alpha", [1.5, 2.0])
+def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha):
+    """Sites at several distances x_i, loaded by v a step, activate in step k with
+    ``p_i(k) = 1 - exp(-dt exp(-(x_i - k v)^alpha / T))``, independently, until the nearest
+    reaches its threshold (athermally, in step 75). The stretch sampler (binned thinning, a
+    candidate step resolved bin by bin) must give the exact law of the step that ends the
+    stretch, its kind, and of which sites activate in it."""
+    T, dt, v, n = 0.02, 0.1, 2e-3, 4000
+    x = np.array([0.15, 0.2, 0.21, 0.3, 0.45])
+    x_cut = (epm.CUT * T) ** (1.0 / alpha)
+    p_cut = -math.expm1(-dt * math.exp(-epm.CUT))
+    s, sy, marks = np.zeros(x.size), x.copy(), np.zeros(x.size, dtype=np.bool_)
+    rng = np.random.default_rng(7)
+    ends, marked = np.empty(n, dtype=np.int64), np.zeros(x.size)
+    for r in range(n):
+        marks[:] = False
+        k, kind = epm._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, 1000, marks)
+        assert kind == (epm.ATHERMAL if k == 75 else epm.THERMAL) and (kind == epm.ATHERMAL) != marks.any()
+        ends[r] = k
+        marked += marks
+    k = np.arange(1, 75)
+    p = -np.expm1(-dt * np.exp(-(np.maximum(x[None, :] - k[:, None] * v, 0.0) ** alpha) / T))  # p_i(k)
+    alive = np.concatenate(([1.0], np.cumprod(np.prod(1.0 - p, axis=1))))  # no activation before step k
+    law = np.append(alive[:-1] * (1.0 - np.prod(1.0 - p, axis=1)), alive[-1])  # ends in step 1..74, or 75
+    cuts = np.searchsorted(np.cumsum(law), np.linspace(0, 1, 13)[1:-1])  # about equal-probability bins
+    edges = np.concatenate(([0], cuts + 1, [law.size]))
+    observed = np.histogram(ends - 1, bins=edges)[0]
+    expected = n * np.add.reduceat(law, edges[:-1])
+    assert stats.chisquare(observed, expected).pvalue > 1e-3
+    exact = (alive[:-1, None] * p).sum(axis=0)  # P(site i activates in the step that ends the stretch)
+    assert np.all(np.abs(marked / n - exact) < 5 * np.sqrt(exact * (1 - exact) / n) + 1e-3)
+
+
+def test_event_sampler_bins_bound_their_sites():
+    """The bins of distance to threshold that the stretch sampler thins under: every near site
+    (within x_cut by the stretch's end) is in a bin whose edge lies at or below its distance,
+    within a bin's width, and whose bound is within e^(1/2) of its hazard (widths scaled with
+    T); the far sites are exactly the others."""
+    rng = np.random.default_rng(3)
+    s, sy = rng.uniform(0.0, 0.69, 4096), 1.0 + 0.1 * rng.standard_exponential(4096)  # all below threshold
+    for T, alpha, shift in [(0.01, 2.0, 0.05), (0.003, 1.5, 0.0), (0.1, 2.0, 0.2)]:
+        x_cut, load = (epm.CUT * T) ** (1.0 / alpha), 0.3
+        bins, counts, edges = epm._near_bins(s, sy, load, T, alpha, x_cut, shift)
+        x = sy - (s + load)
+        near = x - shift < x_cut
+        assert np.array_equal(bins == edges.size, ~near)
+        assert np.array_equal(np.bincount(bins[near], minlength=edges.size), counts)
+        lo, width = edges[bins[near]], (x_cut + shift) / edges.size
+        assert np.all(lo <= x[near]) and np.all(x[near] - lo <= width * (1 + 1e-9))
+        ratio = np.exp(-(np.maximum(lo, 0.0) ** alpha - x[near] ** alpha) / T)  # the bound over the hazard
+        assert np.all(ratio >= 1.0) and np.all(ratio <= math.exp(0.5) * (1 + 1e-9))
+
+
 def test_finite_events_last_an_exponential_time():
     """An event lasts a Geometric(q) number of steps, q = 1 - exp(-dt / tau_off): the
     exponential law of mean tau_off sampled at the steps. Every site of a lattice at rest

@@ -34,13 +34,15 @@ skips, so a step with none costs one draw), kept with probability ``p_i / p_cut`
 
 The event-driven integrator (instantaneous events) runs the same Markov chain but skips the
 quiet steps between avalanches exactly: the next athermal activation is ``ceil(x_min / (mu
-gdot dt))`` steps away, and the first thermal one is found by thinning each site's
-Bernoulli sequence under its largest probability in the stretch, processing candidates in
-step order. Avalanches proceed step by step as in the fixed-step integrator. Where quiet
-runs are short (at high T activations come almost every step) finding a stretch costs more
-than stepping through it: the integrator then takes fixed steps, choosing by a running mean
-of the quiet runs it has seen, which depends on the chain's past only and so leaves its law
-unchanged.
+gdot dt))`` steps away, and the first thermal one is found by thinning: a site's hazard
+``-ln(1 - p) = dt r`` is bounded, for the sites in a bin of distance to threshold, by the
+bin's nearest edge, steps are candidates under the bins' total bound, and a candidate step
+is resolved bin by bin, then site by site, in one pass each (the far sites, past ``x_cut``,
+as in a fixed step under ``p_cut``). A quiet step then costs the bins, not the sites.
+Avalanches proceed step by step as in the fixed-step integrator. Where quiet runs are short
+(at high T activations come almost every step) finding a stretch costs more than stepping
+through it: the integrator then takes fixed steps, choosing by a running mean of the quiet
+runs it has seen, which depends on the chain's past only and so leaves its law unchanged.
 """
 
 import math
@@ -64,9 +66,19 @@ RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
 
 
 @njit(cache=True, inline="always")
+def _barrier(x, alpha):
+    """``x^alpha`` for x >= 0, by multiplication for the paper's alpha = 2 and 3/2 (pow is slow)."""
+    if alpha == 2.0:
+        return x * x
+    if alpha == 1.5:
+        return x * math.sqrt(x)
+    return x**alpha
+
+
+@njit(cache=True, inline="always")
 def _p_activate(x, T, alpha, dt):
     """1 - exp(-dt exp(-x^alpha / T)): the activation probability in a step at distance x > 0."""
-    return -math.expm1(-dt * math.exp(-(x**alpha) / T))
+    return -math.expm1(-dt * math.exp(-_barrier(x, alpha) / T))
 
 
 @njit(cache=True)
@@ -75,6 +87,12 @@ def _activate(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, thermal, mar
     returns how many. At T = 0 (``thermal`` False) nothing is drawn and no exp evaluated."""
     n = s.size
     count = 0
+    if not thermal:  # branch-free: a mark is a crossing of an inactive site
+        for i in range(n):
+            mark = (sy[i] - (s[i] + load) <= 0.0) & (not active[i])
+            marks[i] = mark
+            count += np.int64(mark)
+        return count
     for i in range(n):
         marks[i] = False
         if active[i]:
@@ -170,13 +188,13 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
         c = idx[j]
         a = scale * src[c]
         cy, cx = c // L, c % L
-        for y in range(L):
+        for y in range(L):  # row y of s: x < cx gets G[y - cy, L - cx + x], the rest G[y - cy, x - cx]
             row = greal[(y - cy) % L]
-            base = y * L
-            for x in range(cx):
-                s[base + x] += a * row[L - cx + x]
-            for x in range(cx, L):
-                s[base + x] += a * row[x - cx]
+            head, tail, row_head = s[y * L : y * L + cx], s[y * L + cx : (y + 1) * L], row[L - cx :]
+            for x in range(cx):  # views indexed from 0: no negative-index test, so the loops vectorise
+                head[x] += a * row_head[x]
+            for x in range(L - cx):
+                tail[x] += a * row[x]
     return _sum(s), False
 
 
@@ -194,45 +212,37 @@ def _renew(sy, active, off, src, idx, k, step, rng, finite, y_min, y_scale):
             sy[i] = y_min + y_scale * rng.standard_exponential()
 
 
-@njit(cache=True)
-def _grown(a):
-    return np.concatenate((a, np.empty_like(a)))
+@njit(cache=True, inline="always")
+def _hazard(x, T, alpha, dt):
+    """``dt exp(-x^alpha / T)``: minus the log of a site's probability not to activate in a
+    step, at distance x (clamped at 0, the athermal threshold)."""
+    return dt * math.exp(-_barrier(max(x, 0.0), alpha) / T)
 
 
 @njit(cache=True)
-def _heap_push(steps, sites, bounds, size, step, site, bound):
-    i = size
-    steps[i], sites[i], bounds[i] = step, site, bound
-    while i > 0:
-        parent = (i - 1) // 2
-        if steps[parent] <= steps[i]:
-            break
-        steps[i], steps[parent] = steps[parent], steps[i]
-        sites[i], sites[parent] = sites[parent], sites[i]
-        bounds[i], bounds[parent] = bounds[parent], bounds[i]
-        i = parent
-    return size + 1
+def _bin_hazard(counts, edges, shift, T, alpha, dt):
+    """``sum_b n_b h(edge_b - shift)``: the bins' bound on the near sites' total hazard once
+    the load has grown by ``shift``."""
+    h = 0.0
+    for b in range(edges.size):
+        h += counts[b] * _hazard(edges[b] - shift, T, alpha, dt)
+    return h
 
 
 @njit(cache=True)
-def _heap_pop(steps, sites, bounds, size):
-    step, site, bound = steps[0], sites[0], bounds[0]
-    size -= 1
-    steps[0], sites[0], bounds[0] = steps[size], sites[size], bounds[size]
-    i = 0
-    while True:
-        left, smallest = 2 * i + 1, i
-        if left < size and steps[left] < steps[smallest]:
-            smallest = left
-        if left + 1 < size and steps[left + 1] < steps[smallest]:
-            smallest = left + 1
-        if smallest == i:
-            break
-        steps[i], steps[smallest] = steps[smallest], steps[i]
-        sites[i], sites[smallest] = sites[smallest], sites[i]
-        bounds[i], bounds[smallest] = bounds[smallest], bounds[i]
-        i = smallest
-    return step, site, bound, size
+def _min_distance(s, sy, load):
+    """``min_i sy_i - (s_i + load)``, in eight interleaved minima (no serial dependence: 4x faster)."""
+    m = s.size - s.size % 8
+    a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = np.inf
+    for i in range(0, m, 8):
+        a0, a1 = min(a0, sy[i] - (s[i] + load)), min(a1, sy[i + 1] - (s[i + 1] + load))
+        a2, a3 = min(a2, sy[i + 2] - (s[i + 2] + load)), min(a3, sy[i + 3] - (s[i + 3] + load))
+        a4, a5 = min(a4, sy[i + 4] - (s[i + 4] + load)), min(a5, sy[i + 5] - (s[i + 5] + load))
+        a6, a7 = min(a6, sy[i + 6] - (s[i + 6] + load)), min(a7, sy[i + 7] - (s[i + 7] + load))
+    x_min = min(min(min(a0, a1), min(a2, a3)), min(min(a4, a5), min(a6, a7)))
+    for i in range(m, s.size):
+        x_min = min(x_min, sy[i] - (s[i] + load))
+    return x_min
 
 
 @njit(cache=True)
@@ -244,90 +254,172 @@ def _any_crossing(s, sy, load):
 
 
 @njit(cache=True)
+def _first_crossing(s, sy, steps0, v, k_max):
+    """The first step after ``steps0`` at which a site reaches its threshold with the
+    fixed-step arithmetic (``sy_i - (s_i + (steps0 + k) v) <= 0``), or -1 past ``k_max``:
+    ``ceil(x_min / v)`` from one pass for ``x_min``, tested site by site only where
+    ``x_min / v`` lies within rounding of a whole step."""
+    load = steps0 * v
+    x_min = _min_distance(s, sy, load)
+    if not (v > 0.0 and x_min / v < k_max):
+        return -1
+    r = x_min / v
+    k = max(1, math.ceil(r))
+    margin = 1e-10 * (1.0 + abs(load) + abs(x_min)) / v  # in steps: far above any rounding
+    if r - math.floor(r) < margin or math.ceil(r) - r < margin:
+        while k > 1 and _any_crossing(s, sy, (steps0 + k - 1) * v):
+            k -= 1  # rounding: the crossing comes a step earlier
+        while not _any_crossing(s, sy, (steps0 + k) * v):
+            k += 1  # or later
+    return k if k <= k_max else -1
+
+
+@njit(cache=True)
+def _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon, marks):
+    """The far sites (``x - shift >= x_cut`` all stretch long, so every probability is below
+    ``p_cut``): their Bernoulli(p_cut) candidates form one stream, whose next step holding any
+    is geometric with ``P = 1 - (1 - p_cut)^n``; a candidate step's sites follow from a
+    truncated geometric law, each kept with probability ``p / p_cut``. Returns the first step
+    with an activation (marked), or -1 past ``horizon``."""
+    n = s.size
+    far_p = -math.expm1(n * math.log1p(-p_cut)) if p_cut > 0.0 else 0.0
+    if far_p <= 0.0:
+        return -1
+    load = steps0 * v
+    c = rng.geometric(far_p)
+    while c <= horizon:
+        first = -1
+        j = min(n - 1, int(math.log1p(-rng.random() * far_p) / math.log1p(-p_cut)))
+        while j < n:
+            x = sy[j] - (s[j] + load)
+            xc = sy[j] - (s[j] + (steps0 + c) * v)
+            if x - shift >= x_cut and rng.random() * p_cut < _p_activate(xc, T, alpha, dt):
+                marks[j] = True
+                first = c
+            j += rng.geometric(p_cut)
+        if first >= 0:
+            return first
+        c += rng.geometric(far_p)
+    return -1
+
+
+@njit(cache=True)
+def _mark_crossings(s, sy, bins, b, load, rng, T, alpha, dt, h_max, marks):
+    """One candidate step for the sites of bin ``b``, thinned under their bound ``h_max`` and
+    resolved in one pass: the first level is exponential truncated to ``[0, h_max)``; the site
+    where the running sum of the hazards first exceeds it activates, and the next level lies
+    an exponential above. No crossing (probability ``1 - (1 - e^-H) / (1 - e^-h_max)``, ``H``
+    their total) rejects the step; given one, the first level is exponential truncated to
+    ``[0, H)``, as it must be. Returns whether a site activated."""
+    level = -math.log1p(math.expm1(-h_max) * rng.random())
+    acc = 0.0
+    found = False
+    for i in range(s.size):
+        if bins[i] == b:
+            acc += _hazard(sy[i] - (s[i] + load), T, alpha, dt)
+            if acc > level:
+                marks[i] = True
+                found = True
+                level = acc + rng.standard_exponential()
+    return found
+
+
+@njit(cache=True)
+def _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizon, marks):
+    """The near sites' first step with an activation within ``horizon`` (marked), or -1.
+
+    Site i does not activate in step k with probability ``exp(-h_i(k))``, the hazard
+    ``h_i(k) = dt exp(-(sy_i - (s_i + (steps0 + k) v))^alpha / T)``, which grows with k. The
+    sites are in bins of distance (:func:`_near_bins`), and bin b's are bounded by ``B_b(k) =
+    n_b h(edge_b - k v)``. Steps are thinned window by window under the bins' total bound at
+    the window's end, each window the expected wait at its start, halved until it holds at
+    most two candidates on average. In a candidate step the bins fire by the same crossings
+    of levels, applied to their bounds, and a bin that fires is resolved site by site
+    (:func:`_mark_crossings`): each step has the exact law, and a step that holds no
+    activation costs the bins, not the sites."""
+    j0 = 0
+    h0 = _bin_hazard(counts, edges, 0.0, T, alpha, dt)
+    while j0 < horizon:
+        w = horizon - j0 if h0 * (horizon - j0) <= 1.0 else max(1, int(1.0 / h0))
+        while True:  # about one expected candidate under the bound, two at most
+            h_max = _bin_hazard(counts, edges, (j0 + w) * v, T, alpha, dt)
+            if w == 1 or w * h_max <= 2.0:
+                break
+            w //= 2
+        j1 = j0 + w
+        if h_max > 0.0:
+            c = j0 + math.floor(rng.standard_exponential() / h_max) + 1.0
+            while c <= j1:
+                k = int(c)
+                level = -math.log1p(math.expm1(-h_max) * rng.random())
+                acc = 0.0
+                found = False
+                for b in range(edges.size):
+                    h_b = counts[b] * _hazard(edges[b] - k * v, T, alpha, dt)
+                    acc += h_b
+                    if acc > level:
+                        found |= _mark_crossings(s, sy, bins, b, (steps0 + k) * v, rng, T, alpha, dt, h_b, marks)
+                        level = acc + rng.standard_exponential()
+                if found:
+                    return k
+                c += math.floor(rng.standard_exponential() / h_max) + 1.0
+        j0, h0 = j1, h_max
+    return -1
+
+
+@njit(cache=True)
+def _near_bins(s, sy, load, T, alpha, x_cut, shift):
+    """The sites within ``x_cut`` of their thresholds by the stretch's end, by bins of their
+    distance ``x = sy - (s + load)`` now: ``(bins, counts, edges)``, each site's bin (``nb``,
+    one past the last, for the far ones), the bins' sizes, and their lower edges (a hair
+    below, for rounding). Bins are ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top =
+    x_cut + shift``: a bin's bound is within about ``e^(1/2)`` of its sites' hazards."""
+    n = s.size
+    x_top = x_cut + shift
+    if x_top <= 0.0:  # no site is near
+        return np.zeros(n, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0)
+    nb = min(4096, max(1, math.ceil(x_top * 2.0 * alpha * x_top ** (alpha - 1.0) / T)))
+    inv_width = nb / x_top
+    bins = np.empty(n, dtype=np.int64)
+    for i in range(n):  # branch-free
+        x = sy[i] - (s[i] + load)
+        b = np.int64(min(nb - 1.0, max(x, 0.0) * inv_width))
+        bins[i] = nb if x - shift >= x_cut else b  # the far sites are :func:`_far_first`'s
+    counts = np.zeros((4, nb + 1), dtype=np.int64)  # four histograms: no store waits on the last
+    for i in range(n):
+        counts[i & 3, bins[i]] += 1
+    edges = np.arange(nb) / inv_width - 1e-12 * (1.0 + abs(load))
+    return bins, counts.sum(axis=0)[:nb], edges
+
+
+@njit(cache=True)
 def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k_max, marks):
-    """The steps until the next activation, from step ``steps0`` with every site below threshold.
+    """The steps until the next activation, from step ``steps0`` with no site marked (one at its
+    threshold ends the stretch athermally at its first step).
 
     Returns ``(k, kind)``: the first ``k - 1`` steps are quiet (no site activates) and
     step ``k`` is ``THERMAL`` (its activations already in ``marks``), ``ATHERMAL`` (a site
     reaches its threshold: the caller runs that step in full), or ``QUIET`` with ``k = k_max``
     (nothing happens within the cap). Same law as stepping one step at a time; at T = 0 the
     same steps, found with the fixed-step integrator's own arithmetic (``load = steps v``).
+    Thermally, the sites near their thresholds by the stretch's end (within ``x_cut``) go
+    through :func:`_near_first`, the others through :func:`_far_first`; the earlier wins.
     """
-    n = s.size
-    for i in range(n):
-        marks[i] = False
-    load = steps0 * v
-    x_min = np.inf
-    for i in range(n):
-        x_min = min(x_min, sy[i] - (s[i] + load))
-    k_a = -1
-    if v > 0.0 and x_min / v < k_max:
-        k_a = max(1, math.ceil(x_min / v))
-        while k_a > 1 and _any_crossing(s, sy, (steps0 + k_a - 1) * v):
-            k_a -= 1  # rounding: the crossing comes a step earlier
-        while not _any_crossing(s, sy, (steps0 + k_a) * v):
-            k_a += 1  # or later
-        horizon = min(k_a - 1, k_max)
-        if k_a > k_max:
-            k_a = -1
-    else:
-        horizon = k_max
+    k_a = _first_crossing(s, sy, steps0, v, k_max)
+    horizon = k_max if k_a < 0 else k_a - 1
     if thermal and horizon >= 1:
-        shift = horizon * v  # x_i(k) >= x_i - shift for k <= horizon: each site's largest rate
-        shift *= 1.0 + 1e-12  # and a hair more, for rounding
-        steps = np.empty(16, dtype=np.int64)  # a binary heap of candidates (step, site, bound)
-        sites = np.empty(16, dtype=np.int64)
-        bounds = np.empty(16)
-        size = 0
-        for i in range(n):
-            x = sy[i] - (s[i] + load) - shift
-            if x < x_cut:
-                # max: the hair above can put the nearest site's x a rounding below 0, where
-                # x**alpha is NaN for non-integer alpha; its largest probability is at x = 0
-                bound = _p_activate(max(x, 0.0), T, alpha, dt)
-                if bound > 0.0:
-                    c = rng.geometric(bound)
-                    if c <= horizon:
-                        if size == len(steps):
-                            steps, sites, bounds = _grown(steps), _grown(sites), _grown(bounds)
-                        size = _heap_push(steps, sites, bounds, size, c, i, bound)
-        # The far sites' Bernoulli(p_cut) candidates form one stream: the next step holding any
-        # is geometric with P = 1 - (1 - p_cut)^n; it is pushed as site -1.
-        far_p = -math.expm1(n * math.log1p(-p_cut)) if p_cut > 0.0 else 0.0
-        if far_p > 0.0:
-            c = rng.geometric(far_p)
-            if c <= horizon:
-                size = _heap_push(steps, sites, bounds, size, c, -1, far_p)
-        first = -1
-        while size > 0:
-            c, i, bound, size = _heap_pop(steps, sites, bounds, size)
-            if first >= 0 and c > first:
-                break
-            if i < 0:  # the far stream's step c: its first candidate site from a truncated geometric law
-                j = min(n - 1, int(math.log1p(-rng.random() * bound) / math.log1p(-p_cut)))
-                while j < n:
-                    x = sy[j] - (s[j] + load)
-                    xc = sy[j] - (s[j] + (steps0 + c) * v)
-                    if x - shift >= x_cut and rng.random() * p_cut < _p_activate(xc, T, alpha, dt):
-                        marks[j] = True
-                        first = c
-                    j += rng.geometric(p_cut)
-                nxt = c + rng.geometric(bound)
-                if nxt <= horizon:
-                    if size == len(steps):
-                        steps, sites, bounds = _grown(steps), _grown(sites), _grown(bounds)
-                    size = _heap_push(steps, sites, bounds, size, nxt, -1, bound)
-                continue
-            x = sy[i] - (s[i] + (steps0 + c) * v)
-            if rng.random() * bound < _p_activate(x, T, alpha, dt):
-                marks[i] = True
-                first = c
-            else:  # its next candidate step
-                nxt = c + rng.geometric(bound)
-                if nxt <= horizon:
-                    if size == len(steps):
-                        steps, sites, bounds = _grown(steps), _grown(sites), _grown(bounds)
-                    size = _heap_push(steps, sites, bounds, size, nxt, i, bound)
+        n = s.size
+        load = steps0 * v
+        shift = horizon * v * (1.0 + 1e-12)  # x_i(k) >= x_i - shift for k <= horizon, a hair more for rounding
+        c_far = _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon, marks)
+        bins, counts, edges = _near_bins(s, sy, load, T, alpha, x_cut, shift)
+        c_near = _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizon if c_far < 0 else c_far,
+                             marks)  # fmt: skip
+        if 0 <= c_near < c_far:  # the far activation comes later: it is not this stretch's
+            for i in range(n):
+                if marks[i] and sy[i] - (s[i] + load) - shift >= x_cut:
+                    marks[i] = False
+        first = c_near if c_far < 0 or 0 <= c_near < c_far else c_far
         if first >= 0:
             return first, THERMAL
     if k_a > 0:
@@ -405,6 +497,19 @@ def _plastic(m, a, rng, step, sum_s, ffts):
 
 
 @njit(cache=True)
+def _settled(m, a, k):
+    """Whether a quiet stretch may follow a step with ``k`` sources. Always, event-driven at
+    T > 0, once the sources' marks are cleared: a stretch whose first step has a site at its
+    threshold ends there athermally, and it costs less than the full thermal step it saves.
+    Otherwise only after a step with no source (at T = 0 the full step is the cheaper check)."""
+    if m.event_driven and m.thermal:
+        for j in range(k):
+            a.marks[a.idx[j]] = False
+        return True
+    return k == 0
+
+
+@njit(cache=True)
 def _run(m, a, rng, counters, n_samples, out, max_steps):
     """The compiled loop: steps (and, event-driven, quiet stretches) until ``n_samples``
     samples are in ``out``, or with ``max_steps >= 0`` exactly that many full steps. ``counters`` are the
@@ -445,7 +550,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                 fill += 1
                 k, sum_s, ffts = _plastic(m, a, rng, steps, sum_s, ffts)
                 events += k  # instantaneous events: each marked site is a source
-                quiet = k == 0
+                quiet = _settled(m, a, k)
                 streak += 1
                 run += (streak - run) * RUN_WEIGHT
                 streak = 0
@@ -458,7 +563,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
         fill += 1
         k, sum_s, ffts = _plastic(m, a, rng, steps, sum_s, ffts)
         events += n_new
-        quiet = k == 0
+        quiet = _settled(m, a, k)
         if was_quiet:
             streak += 1
             if n_new:
@@ -591,7 +696,7 @@ def real_space_sources(L: int) -> int:
     about where k sources in real space cost as much as the pair (``python
     benchmarks/bench_epm.py --crossover``). A function of L only, so that a run does not depend
     on the machine."""
-    return max(1, int(math.log2(L)) - 2)
+    return max(1, 2 * int(math.log2(L)) - 7)
 
 
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> EPMSystem:
