@@ -40,6 +40,14 @@ scenes:
     accuracy: {rel_err: 0.003, t_max: 1.0e+8}
     seed: 3
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
+  epm_inst_strain_sigma:  # no figure: epm_inst with plastic strain sigma_i (the site keeps (1 - g0) sigma_i), T = 0
+    model: epm
+    params: {L: 64, alpha: 2.0, events: instantaneous, dt: 0.1, plastic_strain: sigma}
+    temperatures: [0]
+    gdot: {logspace: [-5, -1, 9]}
+    accuracy: {rel_err: 0.003, t_max: 1.0e+8}
+    seed: 3
+    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
   epm_finite:  # Fig. 4: EPM, finite-duration events (tau_off = 1), alpha = 2
     model: epm
     params: {L: 64, alpha: 2.0, events: finite, tau_off: 1.0, dt: 0.05}

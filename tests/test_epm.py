@@ -31,9 +31,12 @@ def test_propagator_conventions():
     assert system.g0 == pytest.approx(-self_term(G, L)) and system.g0 == pytest.approx(0.5685, abs=1e-3)
 
 
-def test_an_instantaneous_event_empties_its_site_and_lowers_the_mean_exactly():
-    """A lone event: the site's own stress goes to 0, the mean drops by kappa sigma_i / (g0 N)."""
-    system = quiet_system()
+@pytest.mark.parametrize("plastic_strain", ["sigma/g0", "sigma"])
+def test_an_instantaneous_event_empties_its_site_and_lowers_the_mean_exactly(plastic_strain):
+    """A lone event of plastic strain sigma_i / g0 (SPEC 1b): the site's own stress goes to 0,
+    the mean drops by kappa sigma_i / (g0 N). Of plastic strain sigma_i: the site keeps
+    (1 - g0) sigma_i, the mean drops by kappa sigma_i / N."""
+    system = quiet_system(plastic_strain=plastic_strain)
     rng = np.random.default_rng(0)
     system.s[:] = rng.uniform(0.0, 0.5, system.N)
     system.sum_s = system.s.sum()
@@ -42,8 +45,9 @@ def test_an_instantaneous_event_empties_its_site_and_lowers_the_mean_exactly():
     system.sum_s = system.s.sum()
     before = system.mean_stress
     assert system.step() == 1
-    assert abs(system.s[37]) < 1e-13
-    assert system.mean_stress - before == pytest.approx(-1.3 / (system.g0 * system.N), rel=1e-12)
+    strain = 1.3 / system.g0 if plastic_strain == "sigma/g0" else 1.3
+    assert system.s[37] == pytest.approx(1.3 - system.g0 * strain, abs=1e-13)
+    assert system.mean_stress - before == pytest.approx(-strain / system.N, rel=1e-12)
     assert system.sy[37] != 1.2 and system.sy[37] >= system.y_min  # a new threshold
 
 

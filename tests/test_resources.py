@@ -57,8 +57,11 @@ def dry_run_jobs(exe, cwd, *args) -> list[dict]:
 
 
 def drawn_scenes(config) -> set[str]:
-    """The scenes whose points the figures need (a trajectory figure runs no points)."""
-    return {s for fig in config["figures"].values() if fig["kind"] != "trajectory" for s in fig["scenes"]}
+    """The scenes whose points the default target needs: those the figures draw (a trajectory
+    figure runs no points) and those whose T = 0 fit the summary compares with a theory."""
+    figures = {s for fig in config["figures"].values() if fig["kind"] != "trajectory" for s in fig["scenes"]}
+    fitted = {s for s, spec in config["scenes"].items() if "theory" in spec and 0 in spec["temperatures"]}
+    return figures | fitted
 
 
 def test_each_point_asks_for_twice_its_models_bound(snakemake_exe, tmp_path):

@@ -192,6 +192,13 @@ $defs:
         enum: [instantaneous, finite]
         default: instantaneous
         description: "plastic events: instantaneous (the whole stress released in one step) or finite (duration ~ Exp(tau_off))"
+      plastic_strain:
+        enum: [sigma/g0, sigma]
+        default: sigma/g0
+        description: >
+          the plastic strain of an instantaneous event at stress sigma_i: sigma/g0 (SPEC 1b, the
+          site's stress goes to 0) or sigma (the relaxation dsigma_i/dt = -g0 sigma_i / tau applied
+          for one tau in one step: the site keeps (1 - g0) sigma_i)
       tau_off:
         type: number
         exclusiveMinimum: 0

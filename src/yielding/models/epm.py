@@ -14,7 +14,10 @@ in a step (never evaluated at T = 0). Two kinds of event:
   it activates; it then gets a new threshold;
 - instantaneous: in the step it activates, a site releases its whole stress, plastic strain
   ``sigma_i / g0``, so ``sigma += G * (sigma_A / g0)`` over the set A of sites that yield:
-  a lone event sets its own stress to 0 and lowers the mean by ``kappa sigma_i / (g0 N)``.
+  a lone event sets its own stress to 0 and lowers the mean by ``kappa sigma_i / (g0 N)``
+  (SPEC 1b). With ``plastic_strain: sigma`` the strain is ``sigma_i`` instead (the relaxation
+  ``dsigma_i/dt = -g0 sigma_i / tau`` for one tau, in one step): the site keeps ``(1 - g0)
+  sigma_i`` and the mean drops by ``kappa sigma_i / N``.
 
 One step of the fixed-step integrator: load every site by ``mu gdot dt`` (a global offset,
 ``sigma_i = s_i + load``); decide the activations; record the mean stress averaged over the
@@ -134,17 +137,17 @@ def _marked(marks, idx):
 
 
 @njit(cache=True)
-def _sources(s, load, marks, active, off, step, rng, q, finite, g0, src, idx):
+def _sources(s, load, marks, active, off, step, rng, q, finite, strain, src, idx):
     """The plastic sources of a step whose activations are in ``marks``: their sites in
     ``idx[:k]`` (increasing), their values in ``src``, zero elsewhere; returns ``k``.
-    Instantaneous events: the plastic strain ``sigma_i / g0`` of the yielding sites (``src``
-    is zero outside them between steps). Finite: each marked site activates for a
-    Geometric(q) number of steps (its last step in ``off``), and every active site relaxes
-    at the plastic rate ``n_i sigma_i / tau`` (tau = 1)."""
+    Instantaneous events: the plastic strain ``strain sigma_i`` of the yielding sites
+    (``strain`` is ``1 / g0`` or 1; ``src`` is zero outside them between steps). Finite: each
+    marked site activates for a Geometric(q) number of steps (its last step in ``off``), and
+    every active site relaxes at the plastic rate ``n_i sigma_i / tau`` (tau = 1)."""
     k = _marked(marks, idx)
     if not finite:
         for j in range(k):
-            src[idx[j]] = (s[idx[j]] + load) / g0
+            src[idx[j]] = (s[idx[j]] + load) * strain
         return k
     for j in range(k):
         active[idx[j]] = True
@@ -454,7 +457,7 @@ class _Model(NamedTuple):
     thermal: bool
     finite: bool
     event_driven: bool
-    g0: float
+    strain: float
     y_min: float
     y_scale: float
     q_off: float
@@ -486,7 +489,7 @@ def _plastic(m, a, rng, step, sum_s, ffts):
     """The plastic part of step ``step``, whose activations are in ``marks``.
     Returns ``(sources, sum_s, ffts)``; for instantaneous events the sources are the activations."""
     load = step * m.v
-    k = _sources(a.s, load, a.marks, a.active, a.off, step, rng, m.q_off, m.finite, m.g0, a.src, a.idx)
+    k = _sources(a.s, load, a.marks, a.active, a.off, step, rng, m.q_off, m.finite, m.strain, a.src, a.idx)
     if k:
         scale = m.dt if m.finite else 1.0
         sum_s, fft = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
@@ -598,6 +601,7 @@ class EPMSystem:
         G = eshelby_kernel(L, params["kernel"], q0=-float(params["kappa"]))
         self.fft = EshelbyFFT(G, L)
         self.g0 = -float(self.fft.real[0, 0])  # the self term
+        self.strain = 1.0 / self.g0 if params["plastic_strain"] == "sigma/g0" else 1.0  # per unit stress released
         self._src = self.fft.source.reshape(-1)
         self._field = self.fft.field.reshape(-1)
         self.y_min, self.y_scale = float(params["y_min"]), float(params["y_scale"])
@@ -625,7 +629,7 @@ class EPMSystem:
         self._quiet = False  # no site active after the last step: a quiet stretch may follow
         self._run, self._streak = float(RUN_MIN), 0  # quiet runs: their running mean, the current one
         self._model = _Model(self.T, self.alpha, self.dt, self.x_cut, self.p_cut, self.thermal, self.finite,
-                             self.event_driven, self.g0, self.y_min, self.y_scale, self.q_off, self.v,
+                             self.event_driven, self.strain, self.y_min, self.y_scale, self.q_off, self.v,
                              real_space_sources(L), self.sample_steps)  # fmt: skip
 
     @property
