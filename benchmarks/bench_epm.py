@@ -13,7 +13,7 @@
    against by the FFT pair, at L = 64 to 512, beside the rule the model uses.
 
     python benchmarks/bench_epm.py [--sizes 128 256 512] [--rates 1e-3 1e-4 1e-5] [--L 128]
-                                   [--dt 0.1] [--rel-err 3e-3]
+                                   [--dt 0.1] [--rel-err 3e-3] [--temperatures 0 0.001 0.01]
     python benchmarks/bench_epm.py --crossover
 """
 
@@ -83,7 +83,7 @@ def crossover_row(L: int) -> dict:
 
     def update(k_real):
         epm._propagate(system.s, system._src, system._idx, 1, 1.0, fft.real, k_real, fft.plans, fft.spectrum_reals,
-                       fft.kernel_reals, system._field)  # fmt: skip
+                       fft.kernel_reals, system._field, system.sy, system.marks, 0.0, False)  # fmt: skip
 
     n = max(20, 2_000_000 // L**2)
     real, pair = seconds_per(lambda: update(1), n), seconds_per(lambda: update(0), n)
@@ -116,6 +116,7 @@ def main():
     ap.add_argument("--L", type=int, default=128, help="lattice of the speed-up runs")
     ap.add_argument("--dt", type=float, default=SCENE_DT, help="time step of the speed-up runs (the scenes')")
     ap.add_argument("--rel-err", type=float, default=3e-3, help="steady-state accuracy of the speed-up runs")
+    ap.add_argument("--temperatures", type=float, nargs="+", default=[0.0, 0.001, 0.01], help="of the speed-up runs")
     ap.add_argument("--out", default="results/benchmarks/bench_epm")
     ap.add_argument("--crossover", action="store_true", help="only the real-space / FFT crossover, at L = 64 to 512")
     args = ap.parse_args()
@@ -125,7 +126,7 @@ def main():
     fixed = pd.DataFrame([fixed_step_row(L, T) for L in args.sizes for T in (0.0, 0.01)])
     print(fixed.to_markdown(index=False, floatfmt=".3g"))
     print()
-    speed = pd.DataFrame(speedup_rows(args.L, args.rates, [0.0, 0.01], args.rel_err, args.dt))
+    speed = pd.DataFrame(speedup_rows(args.L, args.rates, args.temperatures, args.rel_err, args.dt))
     print(speed.to_markdown(index=False, floatfmt=".3g"))
     write_parquet(fixed, f"{args.out}_fixed_step.parquet")
     write_parquet(speed, f"{args.out}_speedup.parquet")

@@ -247,14 +247,18 @@ def test_real_space_and_fft_updates_agree():
     idx = np.array([3, 40, 77, 200, 255], dtype=np.int64)
     src = np.zeros(system.N)
     src[idx] = rng.uniform(0.5, 1.5, idx.size)
+    sy, load, marks = rng.uniform(-0.2, 0.6, system.N), 0.1, np.zeros(system.N, dtype=np.bool_)
     fields = []
     for k_real in (idx.size, 0):
         s = s0.copy()
         system._src[:] = src
         fft = system.fft
-        total, used_fft = epm._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
-                                         fft.spectrum_reals, fft.kernel_reals, system._field)  # fmt: skip
+        total, used_fft, marked = epm._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
+                                                 fft.spectrum_reals, fft.kernel_reals, system._field, sy, marks,
+                                                 load, True)  # fmt: skip
         assert used_fft == (k_real == 0) and total == pytest.approx(math.fsum(s), abs=1e-12)
+        # the pass marks the sites at threshold at `load`, as the activation step would
+        assert np.array_equal(marks, sy - (s + load) <= 0.0) and marked == marks.sum() > 0
         fields.append(s)
     np.testing.assert_allclose(fields[0], fields[1], rtol=0, atol=1e-13)
     G = eshelby_kernel(L, q0=-1.0)

@@ -190,12 +190,14 @@ def test_epm_every_site_above_threshold_at_once(events):
     for _ in range(2000):
         before, sigma = system.mean_stress, system.s + system.load
         active = system.active.copy()
+        yielding = (system.sy - (system.s + system.load) <= 0.0) & ~system.active  # gdot = 0: this step's activations
         n = system.step()
+        assert n == yielding.sum()
         assert system.sum_s == pytest.approx(math.fsum(system.s), rel=0, abs=1e-12 * np.abs(system.s).sum())
         if events == "instantaneous":  # the sites that yielded in this step release their stress
-            drop = -p["kappa"] * sigma[system.marks].sum() / (system.g0 * system.N)
+            drop = -p["kappa"] * sigma[yielding].sum() / (system.g0 * system.N)
         else:  # the sites active in this step (before it, or new) relax for dt
-            drop = -p["kappa"] * p["dt"] * sigma[active | system.marks].sum() / system.N
+            drop = -p["kappa"] * p["dt"] * sigma[active | yielding].sum() / system.N
         assert system.mean_stress - before == pytest.approx(drop, rel=1e-12, abs=1e-13)
         if n == 0 and not active.any():  # nothing happened in this step: the avalanche is over
             break

@@ -176,29 +176,57 @@ def _sum(s):
     return (t0 + t1) + (t2 + t3)
 
 
+@njit(cache=True, inline="always")
+def _add(s, i, d, sy, marks, load, mark):
+    """``s_i += d``; with ``mark``, also mark site i if it is at its threshold at ``load``
+    (the next step's activation at T = 0). Returns 1 for a mark, else 0."""
+    v = s[i] + d
+    s[i] = v
+    if not mark:
+        return 0
+    hit = sy[i] - (v + load) <= 0.0
+    marks[i] = hit
+    return np.int64(hit)
+
+
 @njit(cache=True)
-def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field):
-    """``s += scale G * src`` for the ``k`` sources ``idx[:k]``; returns ``(sum(s), FFT used)``.
-    Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator ``greal``; more by
-    one FFT pair of :func:`yielding.eshelby.convolve`."""
+def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field, sy, marks, load, mark):
+    """``s += scale G * src`` for the ``k`` sources ``idx[:k]``; returns ``(sum(s), FFT used,
+    sites marked)``. Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator
+    ``greal``; more by one FFT pair of :func:`yielding.eshelby.convolve`. With ``mark`` the
+    last pass over ``s`` also marks every site at its threshold at ``load``, as
+    :func:`_activate` would at T = 0 (the caller then skips it). Unsigned indices: no
+    negative-index test, so the loops vectorise."""
+    count = 0
     if k > k_real:
         convolve(plans, spectrum, kernel)
-        for i in range(s.size):
-            s[i] += scale * field[i]
-        return _sum(s), True
+        if mark:
+            for i in range(s.size):
+                count += _add(s, np.uint64(i), scale * field[i], sy, marks, load, True)
+        else:
+            for i in range(s.size):
+                s[i] += scale * field[i]
+        return _sum(s), True, count
     L = greal.shape[0]
     for j in range(k):
         c = idx[j]
         a = scale * src[c]
         cy, cx = c // L, c % L
+        last = mark and j == k - 1
         for y in range(L):  # row y of s: x < cx gets G[y - cy, L - cx + x], the rest G[y - cy, x - cx]
             row = greal[(y - cy) % L]
-            head, tail, row_head = s[y * L : y * L + cx], s[y * L + cx : (y + 1) * L], row[L - cx :]
-            for x in range(cx):  # views indexed from 0: no negative-index test, so the loops vectorise
-                head[x] += a * row_head[x]
-            for x in range(L - cx):
-                tail[x] += a * row[x]
-    return _sum(s), False
+            base = y * L
+            if last:
+                for x in range(cx):
+                    count += _add(s, np.uint64(base + x), a * row[np.uint64(L - cx + x)], sy, marks, load, True)
+                for x in range(cx, L):
+                    count += _add(s, np.uint64(base + x), a * row[np.uint64(x - cx)], sy, marks, load, True)
+            else:
+                for x in range(cx):
+                    s[np.uint64(base + x)] += a * row[np.uint64(L - cx + x)]
+                for x in range(cx, L):
+                    s[np.uint64(base + x)] += a * row[np.uint64(x - cx)]
+    return _sum(s), False, count
 
 
 @njit(cache=True)
@@ -487,16 +515,30 @@ class _Arrays(NamedTuple):
 @njit(cache=True)
 def _plastic(m, a, rng, step, sum_s, ffts):
     """The plastic part of step ``step``, whose activations are in ``marks``.
-    Returns ``(sources, sum_s, ffts)``; for instantaneous events the sources are the activations."""
+    Returns ``(sources, sum_s, ffts, ready)``; for instantaneous events the sources are the
+    activations. At T = 0 with instantaneous events ``marks`` then hold the next step's
+    activations, ``ready`` of them (found in the update's pass, as :func:`_activate` would:
+    the full step that follows skips it); otherwise ``ready`` is -1."""
     load = step * m.v
     k = _sources(a.s, load, a.marks, a.active, a.off, step, rng, m.q_off, m.finite, m.strain, a.src, a.idx)
+    ready = -1
     if k:
         scale = m.dt if m.finite else 1.0
-        sum_s, fft = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
-                                a.field)  # fmt: skip
+        mark = not (m.thermal or m.finite)  # the next step's activations, found in the update's pass
+        nxt = load + m.v
+        sum_s, fft, ready = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
+                                       a.field, a.sy, a.marks, nxt, mark)  # fmt: skip
         ffts += fft
         _renew(a.sy, a.active, a.off, a.src, a.idx, k, step, rng, m.finite, m.y_min, m.y_scale)
-    return k, sum_s, ffts
+        if mark:  # the sources have new thresholds
+            for j in range(k):
+                i = a.idx[j]
+                hit = a.sy[i] - (a.s[i] + nxt) <= 0.0
+                ready += np.int64(hit) - np.int64(a.marks[i])
+                a.marks[i] = hit
+        else:
+            ready = -1
+    return k, sum_s, ffts, ready
 
 
 @njit(cache=True)
@@ -527,7 +569,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
     """
     steps, sum_s, events, ffts, acc, fill, quiet, run, streak = counters
     n = a.s.size
-    done, full, n_new = 0, 0, 0
+    done, full, n_new, ready = 0, 0, 0, -1  # ready: the next full step's activations, if already marked
     while True:
         if fill >= m.sample_steps and done < n_samples:  # >=: single steps may overfill a sample
             out[done] = acc / fill
@@ -551,7 +593,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                 steps += 1
                 acc += sum_s / n + (steps - 0.5) * m.v
                 fill += 1
-                k, sum_s, ffts = _plastic(m, a, rng, steps, sum_s, ffts)
+                k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts)
                 events += k  # instantaneous events: each marked site is a source
                 quiet = _settled(m, a, k)
                 streak += 1
@@ -560,11 +602,14 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                 continue
         steps += 1  # a full fixed step: activations, the mean over the step, the plastic part
         full += 1
-        n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal,
-                          a.marks)  # fmt: skip
+        if ready < 0:
+            n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
+                              m.thermal, a.marks)  # fmt: skip
+        else:  # found by the last update (T = 0, instantaneous events)
+            n_new = ready
         acc += sum_s / n + (steps - 0.5) * m.v
         fill += 1
-        k, sum_s, ffts = _plastic(m, a, rng, steps, sum_s, ffts)
+        k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts)
         events += n_new
         quiet = _settled(m, a, k)
         if was_quiet:
