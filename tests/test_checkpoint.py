@@ -13,7 +13,7 @@ from yielding.steady import Accuracy, run_to_steady_state
 CASES = {
     "pt": ({"potential": "smooth", "eps": 1e-6}, 0.01, 0.05),
     "hamiltonian": ({"L": 16, "potential": "cuspy"}, 0.003, 0.6),
-    "epm_fixed": ({"L": 16, "events": "finite", "dt": 0.05}, 0.01, 0.05),
+    "epm_fixed": ({"L": 16, "events": "finite", "dt": 0.05}, 0.01, 0.01),
     "epm_event": ({"L": 16, "integrator": "event", "dt": 0.1}, 0.01, 1e-3),
 }
 ACCURACY = Accuracy(rel_err=0.004, t_max=2e4, min_eff=20)

@@ -137,28 +137,49 @@ def _marked(marks, idx):
 
 
 @njit(cache=True)
-def _sources(s, load, marks, active, off, step, rng, q, finite, strain, src, idx):
-    """The plastic sources of a step whose activations are in ``marks``: their sites in
-    ``idx[:k]`` (increasing), their values in ``src``, zero elsewhere; returns ``k``.
-    Instantaneous events: the plastic strain ``strain sigma_i`` of the yielding sites
-    (``strain`` is ``1 / g0`` or 1; ``src`` is zero outside them between steps). Finite: each
-    marked site activates for a Geometric(q) number of steps (its last step in ``off``), and
-    every active site relaxes at the plastic rate ``n_i sigma_i / tau`` (tau = 1)."""
+def _sources(s, load, marks, strain, src, idx):
+    """The plastic sources of a step of instantaneous events, whose activations are in
+    ``marks``: their sites in ``idx[:k]`` (increasing), their plastic strains ``strain
+    sigma_i`` in ``src`` (``strain`` is ``1 / g0`` or 1; ``src`` is zero outside them between
+    steps); returns ``k``."""
     k = _marked(marks, idx)
-    if not finite:
-        for j in range(k):
-            src[idx[j]] = (s[idx[j]] + load) * strain
-        return k
     for j in range(k):
-        active[idx[j]] = True
-        off[idx[j]] = step + rng.geometric(q) - 1
-    k = 0
-    for i in range(s.size):
+        src[idx[j]] = (s[idx[j]] + load) * strain
+    return k
+
+
+@njit(cache=True)
+def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_cut, thermal, rate, src, idx):
+    """A step of finite events, in one pass: the inactive sites that activate (as
+    :func:`_activate` decides, the far sites' candidates met in the pass), each for a
+    Geometric(1 - e^-rate) number of steps, ``ceil(E / rate)`` with E ~ Exp(1), its last step
+    in ``off``; then every active site's plastic rate ``n_i sigma_i / tau`` (tau = 1) into
+    ``src``, the active sites into ``idx[:k]``. Returns ``(activations, k)``."""
+    n = s.size
+    far = thermal and p_cut > 0.0
+    j = rng.geometric(p_cut) - 1 if far else n  # the next far candidate (geometric skips)
+    count, k = 0, 0
+    for i in range(n):
         a = active[i]
+        if not a:
+            x = sy[i] - (s[i] + load)
+            if x <= 0.0:
+                a = True
+            elif thermal:
+                if x < x_cut:
+                    a = rng.random() < _p_activate(x, T, alpha, dt)
+                elif i == j:
+                    a = rng.random() * p_cut < _p_activate(x, T, alpha, dt)
+            if a:
+                active[i] = True
+                off[i] = step + max(1, math.ceil(rng.standard_exponential() / rate)) - 1
+                count += 1
+        if i == j:
+            j += rng.geometric(p_cut)
         src[i] = s[i] + load if a else 0.0
         idx[k] = i  # a branch-free compaction of the active sites
         k += np.int64(a)
-    return k
+    return count, k
 
 
 @njit(cache=True)
@@ -488,7 +509,7 @@ class _Model(NamedTuple):
     strain: float
     y_min: float
     y_scale: float
-    q_off: float
+    off_rate: float
     v: float
     k_real: int
     sample_steps: int
@@ -513,14 +534,15 @@ class _Arrays(NamedTuple):
 
 
 @njit(cache=True)
-def _plastic(m, a, rng, step, sum_s, ffts):
-    """The plastic part of step ``step``, whose activations are in ``marks``.
+def _plastic(m, a, rng, step, sum_s, ffts, k_finite):
+    """The plastic part of step ``step``, whose activations are in ``marks`` (finite events:
+    whose ``k_finite`` sources :func:`_finite_sources` has set).
     Returns ``(sources, sum_s, ffts, ready)``; for instantaneous events the sources are the
     activations. At T = 0 with instantaneous events ``marks`` then hold the next step's
     activations, ``ready`` of them (found in the update's pass, as :func:`_activate` would:
     the full step that follows skips it); otherwise ``ready`` is -1."""
     load = step * m.v
-    k = _sources(a.s, load, a.marks, a.active, a.off, step, rng, m.q_off, m.finite, m.strain, a.src, a.idx)
+    k = k_finite if m.finite else _sources(a.s, load, a.marks, m.strain, a.src, a.idx)
     ready = -1
     if k:
         scale = m.dt if m.finite else 1.0
@@ -593,7 +615,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                 steps += 1
                 acc += sum_s / n + (steps - 0.5) * m.v
                 fill += 1
-                k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts)
+                k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts, 0)
                 events += k  # instantaneous events: each marked site is a source
                 quiet = _settled(m, a, k)
                 streak += 1
@@ -602,14 +624,18 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                 continue
         steps += 1  # a full fixed step: activations, the mean over the step, the plastic part
         full += 1
-        if ready < 0:
+        k_finite = 0
+        if m.finite:
+            n_new, k_finite = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
+                                              m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.idx)  # fmt: skip
+        elif ready < 0:
             n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
                               m.thermal, a.marks)  # fmt: skip
         else:  # found by the last update (T = 0, instantaneous events)
             n_new = ready
         acc += sum_s / n + (steps - 0.5) * m.v
         fill += 1
-        k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts)
+        k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts, k_finite)
         events += n_new
         quiet = _settled(m, a, k)
         if was_quiet:
@@ -653,7 +679,7 @@ class EPMSystem:
         self.thermal = self.T > 0.0
         self.x_cut = (CUT * self.T) ** (1.0 / self.alpha) if self.thermal else 0.0
         self.p_cut = -math.expm1(-self.dt * math.exp(-CUT)) if self.thermal else 0.0
-        self.q_off = -math.expm1(-self.dt / float(params["tau_off"]))
+        self.off_rate = self.dt / float(params["tau_off"])  # a finite event ends w.p. 1 - e^-off_rate a step
         self.v = self.gdot * self.dt  # loading per step (mu = 1)
         self.marks = np.zeros(self.N, dtype=np.bool_)
         self._idx = np.zeros(self.N, dtype=np.int64)
@@ -674,7 +700,7 @@ class EPMSystem:
         self._quiet = False  # no site active after the last step: a quiet stretch may follow
         self._run, self._streak = float(RUN_MIN), 0  # quiet runs: their running mean, the current one
         self._model = _Model(self.T, self.alpha, self.dt, self.x_cut, self.p_cut, self.thermal, self.finite,
-                             self.event_driven, self.strain, self.y_min, self.y_scale, self.q_off, self.v,
+                             self.event_driven, self.strain, self.y_min, self.y_scale, self.off_rate, self.v,
                              real_space_sources(L), self.sample_steps)  # fmt: skip
 
     @property
