@@ -1,8 +1,12 @@
 """The Eshelby propagator's conventions (SPEC 1) and its pyFFTW application."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
+from yielding import eshelby
 from yielding.eshelby import EshelbyFFT, elastic_field_numpy, eshelby_kernel, self_term
 
 
@@ -59,3 +63,25 @@ def test_elastic_field_of_uniform_and_random_fields(L):
     assert abs(field.mean()) < 1e-15  # G_0 = 0: the field has zero mean
     np.testing.assert_allclose(field, elastic_field_numpy(e, eshelby_kernel(L)), atol=1e-13)
     assert np.array_equal(fft.source, e), "the forward transform must not overwrite its input"
+
+
+def test_wisdom_that_is_not_fftw_wisdom_is_refused():
+    with pytest.raises(ValueError, match="not FFTW wisdom"):
+        eshelby.import_wisdom(b"(not wisdom)", "junk.wisdom")
+    assert eshelby._WISDOM["name"] == ""  # nothing imported: plans are still measured
+
+
+def test_a_lattice_missing_from_the_wisdom_is_refused(tmp_path):
+    """Once wisdom is imported, every plan must come from it: a lattice it has no plan for is
+    an error that names L and the command that makes its wisdom (in a fresh process, since the
+    import is for the whole process)."""
+    wisdom = tmp_path / "L=8.wisdom"
+    subprocess.run([sys.executable, "-m", "yielding", "fftw-wisdom", "8", "--out", str(wisdom)], check=True)
+    code = (
+        "import sys; from yielding import eshelby as e\n"
+        f"e.import_wisdom(open({str(wisdom)!r}, 'rb').read(), 'W')\n"
+        "e.EshelbyFFT(e.eshelby_kernel(8), 8)\n"
+        "try:\n    e.EshelbyFFT(e.eshelby_kernel(12), 12)\nexcept ValueError as x:\n    sys.exit(str(x))\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 1 and "W has no plan for L = 12" in proc.stderr and "fftw-wisdom 12" in proc.stderr

@@ -1,6 +1,7 @@
 """The Snakemake workflow: every config dry-runs, a figure target asks only for its own jobs,
 and config/ci.yaml really runs, producing its figures with complete provenance."""
 
+import hashlib
 import re
 import subprocess
 import sys
@@ -167,6 +168,29 @@ def test_cli_reproduces_a_workflow_point_bit_for_bit(ci_run, tmp_path):
     args = [a if not a.startswith("seed=") else "seed=99" for a in args]
     assert main(["simulate", "pt", *args, "--out", str(other)]) == 0
     assert pd.read_parquet(other).iloc[0]["sigma"] != theirs["sigma"]
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize(("scene", "T", "value"), [("ham_cuspy", "0.002", "0.6"), ("epm_inst", "0.01", "0.01")])
+def test_cli_reproduces_an_fft_point_bit_for_bit_from_the_workflows_wisdom(ci_run, tmp_path, scene, T, value):
+    """An FFT model's point records the digest of the wisdom its plans came from, and another
+    process planning from that wisdom gives the workflow's result exactly (measured plans
+    alone differ from process to process, and with them the roundings)."""
+    config = ycfg.validate(yaml.safe_load((ROOT / "config" / "ci.yaml").read_text()))
+    point = ycfg.find_point(config, scene, T, value)
+    wisdom = ci_run / "fftw" / f"L={config['scenes'][scene]['params']['L']}.wisdom"
+    theirs = pd.read_parquet(ci_run / "points" / f"{point.stem}.parquet").iloc[0]
+    assert theirs["fftw_wisdom"] == hashlib.sha256(wisdom.read_bytes()).hexdigest()[:16]
+    args = ycfg.point_arguments(config, point)
+    previous = ycfg.previous_point(config, point)
+    start = ["--state-in", str(ci_run / "states" / f"{previous.stem}.npz")] if previous else []
+    ours = tmp_path / "p.parquet"
+    model = config["scenes"][scene]["model"]
+    cmd = [sys.executable, "-m", "yielding", "simulate", model, *args, *start, "--fftw-wisdom", str(wisdom)]
+    subprocess.run([*cmd, "--out", str(ours)], check=True, capture_output=True)
+    mine = pd.read_parquet(ours).iloc[0]
+    for key in (theirs["observable"], f"{theirs['observable']}_err", "steps", "n_eff"):
+        assert mine[key] == theirs[key], key
 
 
 @pytest.mark.workflow

@@ -21,7 +21,7 @@ from . import SOURCE_DIGEST
 from . import config as cfg
 from .checkpoint import Checkpoint, point_key
 from .errors import NonFiniteState, Refused
-from .io import load_state, provenance, read_parquets, save_state, write_parquet
+from .io import load_state, provenance, read_parquets, save_state, write_bytes, write_parquet
 from .models import MODELS
 
 log = logging.getLogger("yielding")
@@ -112,15 +112,23 @@ def cmd_simulate(args) -> None:
     accuracy = Accuracy(**{k: rest.pop(k) for k in acc_props})
     drive = MODELS[args.model].DRIVE
     state = load_state(args.state_in) if args.state_in else None
+    wisdom = ""
+    if args.fftw_wisdom:
+        from .eshelby import import_wisdom
+
+        data = Path(args.fftw_wisdom).read_bytes()
+        import_wisdom(data, args.fftw_wisdom)
+        wisdom = hashlib.sha256(data).hexdigest()
     checkpoint = None
     if args.checkpoint:
-        # what the point computes, and from which start and code: a checkpoint of anything else is not resumed
+        # what the point computes, from which start, code and FFT plans: a checkpoint of anything else is not resumed
         start = hashlib.sha256(Path(args.state_in).read_bytes()).hexdigest() if args.state_in else ""
-        key = point_key(model=args.model, values=values, start=start, code=SOURCE_DIGEST)
+        key = point_key(model=args.model, values=values, start=start, code=SOURCE_DIGEST, wisdom=wisdom)
         checkpoint = Checkpoint(args.checkpoint, key, args.checkpoint_every)
     row, final = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy, state, checkpoint)
     row["scene"] = args.scene
     row["initial_state"] = args.state_in or ""
+    row["fftw_wisdom"] = wisdom[:16]  # digest of the FFT plans' wisdom, if the point's plans came from one
     if args.state_out:
         save_state(final, args.state_out)
     write_parquet(pd.DataFrame([row]), args.out)
@@ -222,6 +230,12 @@ def cmd_figure(args) -> None:
     FIGURES[spec["kind"]](args.name, spec, args.inputs, args.out)
 
 
+def cmd_fftw_wisdom(args) -> None:
+    from .eshelby import export_wisdom
+
+    write_bytes(export_wisdom(args.L), args.out)
+
+
 def cmd_show(args) -> None:
     table = read_parquets(args.files)
     if args.columns:
@@ -269,7 +283,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--checkpoint-every", type=float, default=600.0, help="wall seconds between checkpoints (default 600)"
     )
+    p.add_argument(
+        "--fftw-wisdom",
+        default="",
+        help="plan the FFTs from this wisdom only (`yielding fftw-wisdom`): the same plans and results in every run",
+    )
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("fftw-wisdom", help="measure the FFT plans of lattices of size L and write their FFTW wisdom")
+    p.add_argument("L", type=int, nargs="+", help="lattice sizes")
+    p.add_argument("--out", required=True, help="wisdom file (written atomically)")
+    p.set_defaults(func=cmd_fftw_wisdom)
 
     p = sub.add_parser(
         "trajectory", help="record x(t), w(t) of the pt model", epilog=_parameter_help(), formatter_class=raw

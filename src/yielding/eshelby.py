@@ -81,6 +81,26 @@ def _fftw_library() -> ctypes.CDLL:
 
 _FFTW = _fftw_library()
 _FFTW_MEASURE = 0
+_FFTW_WISDOM_ONLY = 1 << 21
+_WISDOM = {"name": ""}  # the wisdom imported, if any: every later plan must then come from it
+
+
+def export_wisdom(sizes) -> bytes:
+    """The FFTW wisdom of the plans of every L in ``sizes``, measured now (FFTW_MEASURE)."""
+    for L in sizes:
+        EshelbyFFT(np.zeros((L, L // 2 + 1)), L)
+    return pyfftw.export_wisdom()[0]
+
+
+def import_wisdom(data: bytes, name: str) -> None:
+    """Import the wisdom ``data`` (from :func:`export_wisdom`; ``name`` says where from). Every
+    later plan must come from it (FFTW_WISDOM_ONLY), so that a measured plan, and with it every
+    rounding of the transforms, is the same in every process that imports it."""
+    if not pyfftw.import_wisdom((data, b"", b""))[0]:
+        raise ValueError(f"fftw_wisdom: {name} is not FFTW wisdom (double precision) of this FFTW")
+    _WISDOM["name"] = name
+
+
 _execute = types.ExternalFunction("fftw_execute", types.void(types.intp))  # a plan, passed as its address
 
 
@@ -100,8 +120,8 @@ def _destroy_plans(*plans) -> None:
 
 
 class EshelbyFFT:
-    """``field <- IFFT(G_q FFT(source))`` with FFTW plans made once (one thread, FFTW_MEASURE),
-    on aligned buffers.
+    """``field <- IFFT(G_q FFT(source))`` with FFTW plans made once (one thread, FFTW_MEASURE,
+    or from imported wisdom only: :func:`import_wisdom`), on aligned buffers.
 
     ``source`` and ``field`` are the plans' own real arrays (write into ``source``, read
     ``field``); the 1/N of the inverse transform is folded into the kernel, and nothing is
@@ -114,11 +134,21 @@ class EshelbyFFT:
         self.source = pyfftw.empty_aligned((L, L), dtype="float64")
         self.field = pyfftw.empty_aligned((L, L), dtype="float64")
         self._spectrum = pyfftw.empty_aligned((L, L // 2 + 1), dtype="complex128")
-        self._forward = pyfftw.FFTW(self.source, self._spectrum, axes=(0, 1), flags=("FFTW_MEASURE",))
-        self._inverse = pyfftw.FFTW(self._spectrum, self.field, axes=(0, 1), direction="FFTW_BACKWARD",
-                                    flags=("FFTW_MEASURE",))  # fmt: skip
-        forward = _FFTW.fftw_plan_dft_r2c_2d(L, L, self.source.ctypes.data, self._spectrum.ctypes.data, _FFTW_MEASURE)
-        inverse = _FFTW.fftw_plan_dft_c2r_2d(L, L, self._spectrum.ctypes.data, self.field.ctypes.data, _FFTW_MEASURE)
+        flags, raw = ("FFTW_MEASURE",), _FFTW_MEASURE
+        if _WISDOM["name"]:
+            flags, raw = (*flags, "FFTW_WISDOM_ONLY"), raw | _FFTW_WISDOM_ONLY
+        missing = f"fftw_wisdom: {_WISDOM['name']} has no plan for L = {L} (`yielding fftw-wisdom {L} --out FILE`)"
+        try:
+            self._forward = pyfftw.FFTW(self.source, self._spectrum, axes=(0, 1), flags=flags)
+            self._inverse = pyfftw.FFTW(self._spectrum, self.field, axes=(0, 1), direction="FFTW_BACKWARD",
+                                        flags=flags)  # fmt: skip
+        except RuntimeError as e:
+            raise ValueError(missing) from e
+        forward = _FFTW.fftw_plan_dft_r2c_2d(L, L, self.source.ctypes.data, self._spectrum.ctypes.data, raw)
+        inverse = _FFTW.fftw_plan_dft_c2r_2d(L, L, self._spectrum.ctypes.data, self.field.ctypes.data, raw)
+        if not (forward and inverse):
+            _destroy_plans(*(plan for plan in (forward, inverse) if plan))
+            raise ValueError(missing)
         self.plans = np.array([forward, inverse], dtype=np.intp)
         self._finalizer = weakref.finalize(self, _destroy_plans, forward, inverse)
         self.spectrum_reals = self._spectrum.view(np.float64).reshape(-1)

@@ -26,30 +26,33 @@ def provenance() -> dict:
     }
 
 
-def write_parquet(df: pd.DataFrame, path) -> Path:
-    """Write ``df`` to ``path`` atomically: a reader sees the old file, the whole new one, or none."""
+def _atomic(path, suffix: str, write) -> Path:
+    """``write(tmp)`` to a temporary file beside ``path``, then rename it to ``path``: a reader
+    sees the old file, the whole new one, or none."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp{suffix}")
     try:
-        df.to_parquet(tmp, index=False)
+        write(tmp)
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
     return path
+
+
+def write_parquet(df: pd.DataFrame, path) -> Path:
+    """Write ``df`` to ``path`` atomically."""
+    return _atomic(path, "", lambda tmp: df.to_parquet(tmp, index=False))
 
 
 def save_state(state: dict, path) -> Path:
     """Write a model's physical state (arrays and scalars) to ``path`` (``.npz``), atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp.npz")
-    try:
-        np.savez(tmp, **state)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
+    return _atomic(path, ".npz", lambda tmp: np.savez(tmp, **state))
+
+
+def write_bytes(data: bytes, path) -> Path:
+    """Write ``data`` to ``path`` atomically."""
+    return _atomic(path, "", lambda tmp: tmp.write_bytes(data))
 
 
 def load_state(path) -> dict:

@@ -57,11 +57,17 @@ def state_file(p):
     return f"{RESULTS}/states/{p.stem}.npz"
 
 
-def previous_state(wildcards):
-    """{"state": file} of the point a chained point starts from, or {} for a chain's first."""
+def point_inputs(wildcards):
+    """{"state": file} of the point a chained point starts from (none for a chain's first), and
+    {"wisdom": file} of the FFT plans of a model that makes them (the same plans in every job).
+    """
     p = ycfg.find_point(config, wildcards.scene, wildcards.T, wildcards.value)
     q = ycfg.previous_point(config, p)
-    return {"state": state_file(q)} if q else {}
+    scene = config["scenes"][wildcards.scene]
+    inputs = {"state": state_file(q)} if q else {}
+    if ycfg.MODELS[scene["model"]].USES_FFT:
+        inputs["wisdom"] = f"{RESULTS}/fftw/L={scene['params']['L']}.wisdom"
+    return inputs
 
 
 def simulate_args(wildcards):

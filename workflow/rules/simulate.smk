@@ -1,10 +1,23 @@
 # One job per (scene, temperature, driving value): the steady state of one point.
 
 
+# FFT plans measured once per lattice size: every job of that size plans from this wisdom, so
+# that its transforms round alike in every job, rerun or resumed.
+rule fftw_wisdom:
+    output:
+        f"{RESULTS}/fftw/L={{L}}.wisdom",
+    log:
+        f"{RESULTS}/logs/fftw_wisdom/L={{L}}.log",
+    conda:
+        "../envs/yielding.yaml"
+    shell:
+        "python -m yielding fftw-wisdom {wildcards.L} --out {output} 2> {log}"
+
+
 rule simulate:
     input:
-        # a chained point starts from the state its predecessor ended in
-        unpack(previous_state),
+        # a chained point starts from the state its predecessor ended in; FFT models' plans
+        unpack(point_inputs),
     output:
         point=f"{RESULTS}/points/{{scene}}/T={{T}}/{{drive}}={{value}}.parquet",
         state=f"{RESULTS}/states/{{scene}}/T={{T}}/{{drive}}={{value}}.npz",
@@ -38,11 +51,15 @@ rule simulate:
         state_in=lambda w, input: (
             f"--state-in {input.state}" if "state" in input.keys() else ""
         ),
+        wisdom=lambda w, input: (
+            f"--fftw-wisdom {input.wisdom}" if "wisdom" in input.keys() else ""
+        ),
         # not an output: it must outlive a killed job, and the job removes it when done
         checkpoint=f"{RESULTS}/checkpoints/{{scene}}/T={{T}}/{{drive}}={{value}}.npz",
         every=config["checkpoint_seconds"],
     shell:
-        "python -m yielding simulate {params.model} {params.args} {params.state_in} --scene {wildcards.scene}"
+        "python -m yielding simulate {params.model} {params.args} {params.state_in} {params.wisdom}"
+        " --scene {wildcards.scene}"
         " --checkpoint {params.checkpoint} --checkpoint-every {params.every}"
         " --state-out {output.state} --out {output.point} 2> {log}"
 

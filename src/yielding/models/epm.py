@@ -61,6 +61,7 @@ from ..noise import point_rng
 EVENTS = ("instantaneous", "finite")
 INTEGRATORS = ("auto", "fixed", "event")
 DRIVE = "gdot"
+USES_FFT = True  # its jobs plan FFTs from the workflow's wisdom (rule fftw_wisdom)
 OBSERVABLE = "sigma"
 CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CUT: thinned
 QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch

@@ -49,6 +49,7 @@ from ..trig import sin_2pi
 POTENTIALS = ("cuspy", "smooth")
 CUSPY, SMOOTH = range(2)
 DRIVE = "sigma"
+USES_FFT = True  # its jobs plan FFTs from the workflow's wisdom (rule fftw_wisdom)
 OBSERVABLE = "gdot"
 ARREST_RATE = 1e-10  # |de/dt| below which a T = 0 system counts as stopped
 NOISE_BUFFER = 1 << 16  # normal draws per refill of the thermal-noise buffer (512 KiB: stays in L2)

@@ -48,6 +48,7 @@ from ..noise import fill_eta_h, point_rng
 POTENTIALS = ("cuspy", "smooth", "omega")
 CUSPY, SMOOTH, OMEGA = range(3)
 DRIVE = "gdot"
+USES_FFT = False  # no FFT: its jobs need no FFTW wisdom
 OBSERVABLE = "sigma"
 CHUNK_STEPS = 32768  # steps per kernel call when mechanical noise is drawn in bulk
 
