@@ -124,6 +124,10 @@ ci_run() { # DIR SNAKEMAKE_ARGS...: config/ci.yaml into DIR/results, Snakemake's
 }
 ci_run "$WORK/local" --cores 2
 echo "test-slurm: local run done (${SECONDS} s)"
+# the SLURM run plans its FFTs from the local run's wisdom, so that the two compare bit for bit
+mkdir -p "$WORK/slurm/results" "$WORK/plan/results"
+cp -rp "$WORK/local/results/fftw" "$WORK/slurm/results/"
+cp -rp "$WORK/local/results/fftw" "$WORK/plan/results/"
 on_slurm=(--workflow-profile "$ROOT/workflow/profiles/slurm")
 ci_run "$WORK/plan" "${on_slurm[@]}" -n
 ci_run "$WORK/slurm" "${on_slurm[@]}" --slurm-keep-successful-logs \
