@@ -25,12 +25,12 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from yielding.config import load_schema
+from yielding.config import model_defaults
 from yielding.io import write_parquet
 from yielding.models import epm
 from yielding.steady import Accuracy, run_to_steady_state
 
-DEFAULTS = {k: v["default"] for k, v in load_schema()["$defs"]["epm_params"]["properties"].items()}
+DEFAULTS = model_defaults("epm")
 SCENES = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
 SCENE_DT = yaml.safe_load(SCENES.read_text())["scenes"]["epm_inst"]["params"]["dt"]  # instantaneous events
 

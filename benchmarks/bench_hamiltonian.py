@@ -15,7 +15,7 @@ import time
 import numpy as np
 import pandas as pd
 
-from yielding.config import load_schema
+from yielding.config import model_defaults
 from yielding.eshelby import eshelby_kernel
 from yielding.io import write_parquet
 from yielding.models import hamiltonian as hm
@@ -64,7 +64,7 @@ def main():
     ap.add_argument("--seconds", type=float, default=1.0, help="time spent on each measurement")
     ap.add_argument("--out", default="results/benchmarks/bench_hamiltonian.parquet")
     args = ap.parse_args()
-    defaults = {k: v["default"] for k, v in load_schema()["$defs"]["hamiltonian_params"]["properties"].items()}
+    defaults = model_defaults("hamiltonian")
     rows = []
     for potential in ("cuspy", "smooth"):
         for L in args.sizes:

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 from numba import njit
 
-from yielding.config import load_schema
+from yielding.config import model_defaults
 from yielding.io import write_parquet
 from yielding.models.pt import PTSystem, minus_dV
 from yielding.noise import fill_eta_h
@@ -86,7 +86,7 @@ def main():
     ap.add_argument("--loop-steps", type=int, default=20_000)
     ap.add_argument("--out", default="results/benchmarks/bench_pt.parquet")
     args = ap.parse_args()
-    defaults = {k: v["default"] for k, v in load_schema()["$defs"]["pt_params"]["properties"].items()}
+    defaults = model_defaults("pt")
     gdot, spb = 1e-3, 100
     n = args.steps // spb * spb
     _normals(np.random.default_rng(2), 10)  # compile

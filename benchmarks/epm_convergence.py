@@ -13,7 +13,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import pandas as pd
 
-from yielding.config import load_schema
+from yielding.config import model_defaults
 from yielding.io import write_parquet
 from yielding.models import epm
 from yielding.steady import Accuracy, run_to_steady_state
@@ -23,8 +23,7 @@ CASES = [("finite", dt) for dt in (0.1, 0.05, 0.025, 0.0125)] + [("instantaneous
 
 def run(task):
     (events, dt), L, rel_err, T, gdot = task
-    props = load_schema()["$defs"]["epm_params"]["properties"]
-    params = {k: v["default"] for k, v in props.items()} | {"L": L, "events": events, "dt": dt}
+    params = model_defaults("epm") | {"L": L, "events": events, "dt": dt}
     system = epm.make_system(params, T, gdot, seed=1)
     cpu = time.process_time()
     res = run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=1e8))

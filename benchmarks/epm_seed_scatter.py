@@ -14,11 +14,11 @@ import argparse
 import numpy as np
 import pandas as pd
 
-from yielding.config import load_schema
+from yielding.config import model_defaults
 from yielding.models import epm
 from yielding.steady import Accuracy, run_to_steady_state
 
-DEFAULTS = {k: v["default"] for k, v in load_schema()["$defs"]["epm_params"]["properties"].items()}
+DEFAULTS = model_defaults("epm")
 
 
 def main():

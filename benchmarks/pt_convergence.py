@@ -15,7 +15,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pandas as pd
 
-from yielding.config import load_schema
+from yielding.config import model_defaults
 from yielding.models.pt import PTSystem
 from yielding.noise import point_rng
 from yielding.steady import Accuracy, run_to_steady_state
@@ -27,8 +27,7 @@ POINTS = [("cuspy", 0.0, 1e-2), ("cuspy", 3e-3, 1e-2), ("cuspy", 3e-3, 1e-3), ("
 
 def run(task):
     potential, T, gdot, dt, eps, rel_err = task
-    props = load_schema()["$defs"]["pt_params"]["properties"]
-    params = {k: v["default"] for k, v in props.items()} | {"potential": potential, "dt": dt, "eps": eps}
+    params = model_defaults("pt") | {"potential": potential, "dt": dt, "eps": eps}
     system = PTSystem(params, T, gdot, point_rng(1, f"{T:g}", f"{gdot:g}", f"{dt:g}", f"{eps:g}"))
     cpu = time.process_time()
     res = run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=5e7, min_eff=50))

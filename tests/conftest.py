@@ -5,15 +5,9 @@ from pathlib import Path
 
 import pytest
 
-from yielding.config import load_schema
+from yielding.config import model_defaults
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def model_defaults(model: str) -> dict:
-    """A model's parameters with the schema's defaults."""
-    props = load_schema()["$defs"][f"{model}_params"]["properties"]
-    return {k: v["default"] for k, v in props.items()}
 
 
 def pt_defaults() -> dict:

@@ -29,6 +29,11 @@ def load_schema() -> dict:
     return yaml.safe_load(SCHEMA_PATH.read_text())
 
 
+def model_defaults(model: str) -> dict:
+    """A model's parameters with the schema's defaults."""
+    return {k: v["default"] for k, v in load_schema()["$defs"][f"{model}_params"]["properties"].items()}
+
+
 def fmt(x: float) -> str:
     """The wildcard form of a number: ``%.6g`` (``0.3``, ``1e-05``), never a float repr."""
     return f"{float(x):.6g}"

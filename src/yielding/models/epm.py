@@ -199,13 +199,11 @@ def _sum(s):
 
 
 @njit(cache=True, inline="always")
-def _add(s, i, d, sy, marks, load, mark):
-    """``s_i += d``; with ``mark``, also mark site i if it is at its threshold at ``load``
-    (the next step's activation at T = 0). Returns 1 for a mark, else 0."""
+def _add_and_mark(s, i, d, sy, marks, load):
+    """``s_i += d``, and mark site i if it is then at its threshold at ``load`` (the next
+    step's activation at T = 0, as :func:`_activate` tests it). Returns 1 for a mark, else 0."""
     v = s[i] + d
     s[i] = v
-    if not mark:
-        return 0
     hit = sy[i] - (v + load) <= 0.0
     marks[i] = hit
     return np.int64(hit)
@@ -216,15 +214,15 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
     """``s += scale G * src`` for the ``k`` sources ``idx[:k]``; returns ``(sum(s), FFT used,
     sites marked)``. Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator
     ``greal``; more by one FFT pair of :func:`yielding.eshelby.convolve`. With ``mark`` the
-    last pass over ``s`` also marks every site at its threshold at ``load``, as
-    :func:`_activate` would at T = 0 (the caller then skips it). Unsigned indices: no
+    last pass over ``s`` also marks every site at its threshold at ``load``
+    (:func:`_add_and_mark`; the caller then skips :func:`_activate`). Unsigned indices: no
     negative-index test, so the loops vectorise."""
     count = 0
     if k > k_real:
         convolve(plans, spectrum, kernel)
         if mark:
             for i in range(s.size):
-                count += _add(s, np.uint64(i), scale * field[i], sy, marks, load, True)
+                count += _add_and_mark(s, np.uint64(i), scale * field[i], sy, marks, load)
         else:
             for i in range(s.size):
                 s[i] += scale * field[i]
@@ -240,9 +238,9 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
             base = y * L
             if last:
                 for x in range(cx):
-                    count += _add(s, np.uint64(base + x), a * row[np.uint64(L - cx + x)], sy, marks, load, True)
+                    count += _add_and_mark(s, np.uint64(base + x), a * row[np.uint64(L - cx + x)], sy, marks, load)
                 for x in range(cx, L):
-                    count += _add(s, np.uint64(base + x), a * row[np.uint64(x - cx)], sy, marks, load, True)
+                    count += _add_and_mark(s, np.uint64(base + x), a * row[np.uint64(x - cx)], sy, marks, load)
             else:
                 for x in range(cx):
                     s[np.uint64(base + x)] += a * row[np.uint64(L - cx + x)]
@@ -553,14 +551,13 @@ def _plastic(m, a, rng, step, sum_s, ffts, k_finite):
                                        a.field, a.sy, a.marks, nxt, mark)  # fmt: skip
         ffts += fft
         _renew(a.sy, a.active, a.off, a.src, a.idx, k, step, rng, m.finite, m.y_min, m.y_scale)
-        if mark:  # the sources have new thresholds
-            for j in range(k):
-                i = a.idx[j]
-                hit = a.sy[i] - (a.s[i] + nxt) <= 0.0
-                ready += np.int64(hit) - np.int64(a.marks[i])
-                a.marks[i] = hit
-        else:
-            ready = -1
+        if not mark:
+            return k, sum_s, ffts, -1
+        for j in range(k):  # the sources have new thresholds
+            i = a.idx[j]
+            hit = a.sy[i] - (a.s[i] + nxt) <= 0.0
+            ready += np.int64(hit) - np.int64(a.marks[i])
+            a.marks[i] = hit
     return k, sum_s, ffts, ready
 
 
