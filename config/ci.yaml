@@ -56,8 +56,9 @@ scenes:
     params: {L: 16, alpha: 2.0, events: instantaneous, dt: 0.1}
     temperatures: [0, 0.01]
     gdot: [1.0e-3, 3.0e-3, 1.0e-2, 3.0e-2]
-    accuracy: {rel_err: 0.02, t_max: 1.0e+5, min_eff: 20}
+    accuracy: {rel_err: 0.002, t_max: 1.0e+6, min_eff: 20}
     seed: 3
+    fit_T0: {shape: flat}
   epm_finite:
     model: epm
     params: {L: 16, alpha: 2.0, events: finite, dt: 0.05}

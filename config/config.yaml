@@ -39,15 +39,11 @@ scenes:
     gdot: {logspace: [-5, -1, 9]}
     accuracy: {rel_err: 0.003, t_max: 1.0e+8}
     seed: 3
-    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
-  epm_inst_strain_sigma:  # no figure: epm_inst with plastic strain sigma_i (the site keeps (1 - g0) sigma_i), T = 0
-    model: epm
-    params: {L: 64, alpha: 2.0, events: instantaneous, dt: 0.1, plastic_strain: sigma}
-    temperatures: [0]
-    gdot: {logspace: [-5, -1, 9]}
-    accuracy: {rel_err: 0.003, t_max: 1.0e+8}
-    seed: 3
-    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
+    fit_T0: {shape: flat}  # the curve rises too little for a power law: sigma_c is its low-rate plateau
+    theory:
+      psi: 0.75
+      inv_alpha: 0.5
+      paper: {sigma_c: 0.8095, beta: 1.5, master_curve: {C: 2.25, C_prime: 0.08, kappa: 1.1}}
   epm_finite:  # Fig. 4: EPM, finite-duration events (tau_off = 1), alpha = 2
     model: epm
     params: {L: 64, alpha: 2.0, events: finite, tau_off: 1.0, dt: 0.05}
@@ -63,7 +59,8 @@ scenes:
     gdot: {logspace: [-5, -1, 9]}
     accuracy: {rel_err: 0.003, t_max: 1.0e+8}
     seed: 5
-    theory: {psi: 1.0, inv_alpha: 0.6666666666666666}
+    fit_T0: {shape: flat}
+    theory: {psi: 1.0, inv_alpha: 0.6666666666666666, paper: {sigma_c: 0.8095}}
   pt_cuspy:  # Fig. 6: PT, cuspy potential, H = 2/3
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
@@ -196,6 +193,7 @@ figures:
   fig17_collapse_epm_inst:
     kind: collapse_quality
     scenes: [epm_inst]
+    sigma_c: T0  # the paper's procedure: sigma_c from the flat T = 0 curve
     caption: "Free collapse fit, EPM, instantaneous events, alpha = 2: the measure over (psi, 1/alpha) and the collapse at the fit"
   fig18_collapse_epm_finite:
     kind: collapse_quality
@@ -204,4 +202,5 @@ figures:
   fig19_collapse_epm_alpha1p5:
     kind: collapse_quality
     scenes: [epm_alpha1p5]
+    sigma_c: T0  # the paper's procedure: sigma_c from the flat T = 0 curve
     caption: "Free collapse fit, EPM, instantaneous events, alpha = 3/2: the measure over (psi, 1/alpha) and the collapse at the fit"

@@ -37,15 +37,11 @@ scenes:
     gdot: {logspace: [-6, -1, 16]}
     accuracy: {rel_err: 0.001, t_max: 1.0e+9}
     seed: 3
-    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
-  epm_inst_strain_sigma:  # no figure: epm_inst with plastic strain sigma_i (the site keeps (1 - g0) sigma_i), T = 0
-    model: epm
-    params: {L: 2048, alpha: 2.0, events: instantaneous, dt: 0.1, plastic_strain: sigma}
-    temperatures: [0]
-    gdot: {logspace: [-6, -1, 16]}
-    accuracy: {rel_err: 0.001, t_max: 1.0e+9}
-    seed: 3
-    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
+    fit_T0: {shape: flat}  # the curve rises too little for a power law: sigma_c is its low-rate plateau
+    theory:
+      psi: 0.75
+      inv_alpha: 0.5
+      paper: {sigma_c: 0.8095, beta: 1.5, master_curve: {C: 2.25, C_prime: 0.08, kappa: 1.1}}
   epm_finite:
     model: epm
     params: {L: 2048, alpha: 2.0, events: finite, tau_off: 1.0, dt: 0.05}
@@ -61,7 +57,8 @@ scenes:
     gdot: {logspace: [-6, -1, 16]}
     accuracy: {rel_err: 0.001, t_max: 1.0e+9}
     seed: 5
-    theory: {psi: 1.0, inv_alpha: 0.6666666666666666}
+    fit_T0: {shape: flat}
+    theory: {psi: 1.0, inv_alpha: 0.6666666666666666, paper: {sigma_c: 0.8095}}
   pt_cuspy:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
@@ -125,6 +122,6 @@ figures:
   fig14_collapse_pt_cuspy: {kind: collapse_quality, scenes: [pt_cuspy], gdot_max: 0.11}
   fig15_collapse_pt_smooth: {kind: collapse_quality, scenes: [pt_smooth], gdot_max: 0.35, T_max: 0.03}
   fig16_collapse_pt_omega: {kind: collapse_quality, scenes: [pt_omega], gdot_max: 0.35, T_max: 0.03}
-  fig17_collapse_epm_inst: {kind: collapse_quality, scenes: [epm_inst]}
+  fig17_collapse_epm_inst: {kind: collapse_quality, scenes: [epm_inst], sigma_c: T0}
   fig18_collapse_epm_finite: {kind: collapse_quality, scenes: [epm_finite]}
-  fig19_collapse_epm_alpha1p5: {kind: collapse_quality, scenes: [epm_alpha1p5]}
+  fig19_collapse_epm_alpha1p5: {kind: collapse_quality, scenes: [epm_alpha1p5], sigma_c: T0}

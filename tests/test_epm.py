@@ -28,27 +28,43 @@ def test_propagator_conventions():
     G = eshelby_kernel(L, q0=-1.0)
     system = quiet_system(L)
     assert G[0, 0] == -1.0
-    assert system.g0 == pytest.approx(-self_term(G, L)) and system.g0 == pytest.approx(0.5685, abs=1e-3)
+    assert system.g0 == pytest.approx(-self_term(G, L))
 
 
-@pytest.mark.parametrize("plastic_strain", ["sigma/g0", "sigma"])
-def test_an_instantaneous_event_empties_its_site_and_lowers_the_mean_exactly(plastic_strain):
-    """A lone event of plastic strain sigma_i / g0 (SPEC 1b): the site's own stress goes to 0,
-    the mean drops by kappa sigma_i / (g0 N). Of plastic strain sigma_i: the site keeps
-    (1 - g0) sigma_i, the mean drops by kappa sigma_i / N."""
-    system = quiet_system(plastic_strain=plastic_strain)
+def test_self_term_reaches_its_continuum_limit():
+    """g0 = -(1/N) sum_q G_q tends to the mean of 4 qx^2 qy^2 / q^4 over the Brillouin zone,
+    pi/2 - 1, as a midpoint rule: the gap falls as 1/L^2 (4 times per doubling of L)."""
+    limit = math.pi / 2 - 1
+    gap = {L: limit - quiet_system(L).g0 for L in (64, 128, 256)}
+    assert abs(gap[256]) < 1.2e-5  # 0.570787 at L = 256
+    assert 3.5 < gap[64] / gap[128] < 4.5 and 3.5 < gap[128] / gap[256] < 4.5
+
+
+@pytest.mark.parametrize(("plastic_strain", "kappa"), [("sigma", 1.0), ("sigma", 0.6), ("sigma/g0", 1.0),
+                                                       ("sigma/g0", 0.6)])  # fmt: skip
+def test_a_lone_instantaneous_event_moves_its_site_and_the_mean_exactly(plastic_strain, kappa):
+    """A lone event of plastic strain sigma_i (the default, the paper's): the site keeps
+    (1 - g0) sigma_i, the mean drops by kappa sigma_i / N. Of plastic strain sigma_i / g0 (the
+    option): the site's own stress goes to 0, the mean drops by kappa sigma_i / (g0 N)."""
+    system = quiet_system(plastic_strain=plastic_strain, kappa=kappa)
     rng = np.random.default_rng(0)
     system.s[:] = rng.uniform(0.0, 0.5, system.N)
-    system.sum_s = system.s.sum()
     system.s[37] = 1.3
     system.sy[37] = 1.2
     system.sum_s = system.s.sum()
     before = system.mean_stress
     assert system.step() == 1
-    strain = 1.3 / system.g0 if plastic_strain == "sigma/g0" else 1.3
-    assert system.s[37] == pytest.approx(1.3 - system.g0 * strain, abs=1e-13)
-    assert system.mean_stress - before == pytest.approx(-strain / system.N, rel=1e-12)
+    if plastic_strain == "sigma":
+        assert system.s[37] == pytest.approx((1.0 - system.g0) * 1.3, abs=1e-13)
+        assert system.mean_stress - before == pytest.approx(-kappa * 1.3 / system.N, rel=1e-12)
+    else:
+        assert system.s[37] == pytest.approx(0.0, abs=1e-13)
+        assert system.mean_stress - before == pytest.approx(-kappa * 1.3 / (system.g0 * system.N), rel=1e-12)
     assert system.sy[37] != 1.2 and system.sy[37] >= system.y_min  # a new threshold
+
+
+def test_the_default_instantaneous_event_is_the_papers():
+    assert model_defaults("epm")["plastic_strain"] == "sigma"
 
 
 def test_pure_loading_raises_the_mean_by_mu_gdot_t_exactly():

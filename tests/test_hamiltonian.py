@@ -175,3 +175,14 @@ def test_independent_start_flows_first():
     p = params(L=16, flow_time=50.0, flow_sigma=1.0)
     system = hm.make_system(p, 0.0, 0.3, seed=1)
     assert system.steps == 0 and system.e.mean() > 10
+
+
+def test_the_disorder_seed_is_apart_from_the_noise_seed():
+    """``disorder_seed`` fixes the quenched widths whatever the point's seed, which then varies
+    only the noise; -1 (the default) takes the point's seed: another seed, another sample."""
+    fixed = [hm.make_system(params(L=8, disorder_seed=5), 0.01, 0.6, seed=s) for s in (1, 2)]
+    own = [hm.make_system(params(L=8), 0.01, 0.6, seed=s) for s in (1, 2)]
+    assert fixed[0].key == fixed[1].key == hm.disorder_key(5)
+    assert np.array_equal(fixed[0].er - fixed[0].el, fixed[1].er - fixed[1].el)
+    assert not np.array_equal(fixed[0]._noise_row(), fixed[1]._noise_row())
+    assert own[0].key == hm.disorder_key(1) != own[1].key == hm.disorder_key(2)

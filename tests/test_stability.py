@@ -181,8 +181,8 @@ def test_epm_every_site_above_threshold_at_once(events):
     """Stable: a lattice with every site above its threshold at once resolves its avalanche
     in a few steps, after which no site is above threshold; in every step the running sum of
     the stresses equals the recomputed (compensated) sum, and the mean stress drops by
-    exactly the q = 0 part of the release, -kappa sum_A sigma_i / (g0 N) (instantaneous)
-    or -kappa dt sum_active sigma_i / N (finite), to 1e-12."""
+    exactly the q = 0 part of the release, -kappa sum_A sigma_i / N (instantaneous, plastic
+    strain sigma_i) or -kappa dt sum_active sigma_i / N (finite), to 1e-12."""
     p = epm_params(L=16, events=events, integrator="fixed")
     system = epm.make_system(p, 0.0, 0.0, seed=3)
     system.s[:] = system.sy + np.random.default_rng(1).uniform(0.01, 1.0, system.N)
@@ -195,7 +195,7 @@ def test_epm_every_site_above_threshold_at_once(events):
         assert n == yielding.sum()
         assert system.sum_s == pytest.approx(math.fsum(system.s), rel=0, abs=1e-12 * np.abs(system.s).sum())
         if events == "instantaneous":  # the sites that yielded in this step release their stress
-            drop = -p["kappa"] * sigma[yielding].sum() / (system.g0 * system.N)
+            drop = -p["kappa"] * sigma[yielding].sum() / system.N
         else:  # the sites active in this step (before it, or new) relax for dt
             drop = -p["kappa"] * p["dt"] * sigma[active | yielding].sum() / system.N
         assert system.mean_stress - before == pytest.approx(drop, rel=1e-12, abs=1e-13)

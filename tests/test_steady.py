@@ -21,6 +21,8 @@ class AR1:
 
     dt = 1.0
     sample_steps = 1
+    min_time = 0.0
+    burn_in = 0.0
 
     def __init__(self, seed, mu=1.0, phi=0.9, noise=0.05, offset=2.0):
         self.rng = np.random.default_rng(seed)
@@ -84,16 +86,39 @@ def test_mser_reports_an_unsettled_ramp():
     assert not settled
 
 
-def test_error_bars_cover_the_truth():
-    """Over independent runs, |mean - mu| < 2 stderr in about 95 % of them (at least 85 %)."""
-    acc = Accuracy(rel_err=2e-3, t_max=1e6, min_eff=50)
-    hits = []
-    for seed in range(60):
+def test_error_bars_match_the_scatter_at_realistic_effective_samples():
+    """Stopped by the target at 50 to 200 effective samples (where the scenes' points stop),
+    z = (mean - mu) / stderr over 300 independent runs has std(z) within [0.85, 1.25] of 1.
+    Honest errors give 1.0 up to the t-like spread of an estimated error at about 100
+    effective samples (1.08 measured); std(z) has a standard error of 0.045 here, so the band
+    lies 5 and 4 of them from 1.08 (false failures below 0.1 %), and errors off by a factor
+    1.5 (std(z) 0.72 or 1.62) fail it. Without the bias correction of tau, or stopping at the
+    first check that meets the target, std(z) is 1.19 and 1.11."""
+    acc = Accuracy(rel_err=0.02, t_max=1e6, min_eff=50)
+    z, n_eff = [], []
+    for seed in range(300):
         res = run_to_steady_state(AR1(seed), acc)
-        assert res.stop_reason == "rel_err"
-        assert res.t_transient > 0
-        hits.append(abs(res.mean - 1.0) < 2 * res.stderr)
-    assert np.mean(hits) >= 0.85
+        assert res.stop_reason == "rel_err" and res.t_transient > 0
+        z.append((res.mean - 1.0) / res.stderr)
+        n_eff.append(res.n_eff)
+    assert 50 <= np.median(n_eff) <= 200
+    assert 0.85 <= np.std(z) <= 1.25
+
+
+def test_a_run_covers_its_models_slowest_scale_and_drops_its_burn_in():
+    """No target counts before the kept part of the run (after the burn-in and the transient)
+    spans the system's ``min_time``, and the burn-in's samples never enter the mean: an AR(1)
+    started far from its mean, with a burn-in longer than that relaxation, has no transient
+    left for MSER to cut and a mean within its error of mu."""
+    quick = run_to_steady_state(AR1(3), Accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
+    slow = AR1(3)
+    slow.min_time = 4 * quick.t_sim
+    res = run_to_steady_state(slow, Accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
+    assert res.t_sim - res.t_transient >= slow.min_time > 3 * quick.t_sim
+    burnt = AR1(4, offset=50.0)
+    burnt.burn_in = 200.0  # 50 (0.9)^200 ~ 4e-8: relaxed
+    res = run_to_steady_state(burnt, Accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
+    assert res.t_transient >= 200.0 and abs(res.mean - 1.0) < 4 * res.stderr
 
 
 def test_stops_at_the_time_cap():

@@ -200,7 +200,7 @@ def test_ci_run_summarises_every_theory_scene_and_the_analysis_fits(ci_run):
     summary = pd.read_parquet(ci_run / "summary.parquet")
     exponents = summary[summary["table"] == "exponents"]
     assert sorted(exponents["scene"]) == theory_scenes
-    assert exponents["beta_T0_err"].gt(0).all() and exponents["theory_beta"].notna().all()
+    assert exponents["beta_T0_err"].gt(0).all() and exponents["theory_beta"].notna().all()  # no flat scene here
     collapse = exponents.set_index("scene").loc["pt_cuspy"]
     assert collapse["psi_err"] > 0 and collapse["theory_psi"] == 0.75
     fits = summary[summary["table"] == "constants"]
@@ -214,6 +214,19 @@ def test_ci_run_summarises_every_theory_scene_and_the_analysis_fits(ci_run):
     assert (landscape["part"] == "grid").sum() == 9 * 9 and (landscape["part"] == "bootstrap").sum() <= 20
     fig9 = pd.read_parquet(ci_run / "figures" / "fig09_log23.parquet")
     assert list(dict.fromkeys(fig9["scene"])) == ["pt_smooth", "ham_smooth"] and set(fig9["panel"]) == {"a", "b"}
+
+
+@pytest.mark.workflow
+def test_ci_instantaneous_epm_has_the_papers_sigma_c(ci_run):
+    """The instantaneous EPM's T = 0 curve is flat: sigma_c, its low-rate plateau, and no beta.
+    Its value is the paper's 0.8095 up to finite size: ``python benchmarks/epm_instantaneous.py
+    --study size`` gives 0.8100 to 0.8105 for L = 32 to 256 and 0.8116 at L = 16 (errors 1e-4),
+    so at L = 16 it lies within 0.002 of 0.81, plus 3 of its stated errors (a false failure
+    rate of 0.3 %). The other release rule (the site to 0) gives 0.577."""
+    fit = pd.read_parquet(ci_run / "fits" / "epm_inst" / "T0.parquet").iloc[0]
+    assert fit["shape"] == "flat" and pd.isna(fit["beta"])
+    assert abs(fit["sigma_c"] - 0.81) <= 0.002 + 3 * fit["sigma_c_err"]
+    assert fit["sigma_c_err"] < 0.002  # the test has the power to tell 0.81 from 0.80
 
 
 @pytest.mark.workflow

@@ -102,14 +102,20 @@ def _parameter_help() -> str:
     return "\n".join(lines)
 
 
-def cmd_simulate(args) -> None:
-    from .simulate import simulate_point
+def parse_point(model: str, assignments: list[str]):
+    """(values, params, rest, accuracy) of a point's ``key=value`` arguments, accuracy keys included."""
     from .steady import Accuracy
 
     acc_props = cfg.load_schema()["$defs"]["accuracy"]["properties"]
-    values = parse_assignments(args.model, args.assignments, acc_props)
-    params, rest = _split(args.model, values, acc_props)
-    accuracy = Accuracy(**{k: rest.pop(k) for k in acc_props})
+    values = parse_assignments(model, assignments, acc_props)
+    params, rest = _split(model, values, acc_props)
+    return values, params, rest, Accuracy(**{k: rest.pop(k) for k in acc_props})
+
+
+def cmd_simulate(args) -> None:
+    from .simulate import simulate_point
+
+    values, params, rest, accuracy = parse_point(args.model, args.assignments)
     drive = MODELS[args.model].DRIVE
     state = load_state(args.state_in) if args.state_in else None
     wisdom = ""
@@ -134,6 +140,22 @@ def cmd_simulate(args) -> None:
     write_parquet(pd.DataFrame([row]), args.out)
     if checkpoint is not None:
         checkpoint.remove()
+
+
+def cmd_calibrate_errors(args) -> None:
+    from .calibration import calibrate
+
+    if args.replicas < 3:
+        raise cfg.ConfigError(f"--replicas {args.replicas}: at least 3 needed")
+    _, params, rest, accuracy = parse_point(args.model, args.assignments)
+    drive = MODELS[args.model].DRIVE
+    seeds = range(args.first_seed, args.first_seed + args.replicas)
+    summary, runs = calibrate(args.model, params, rest["T"], rest[drive], seeds, accuracy, args.jobs)
+    summary |= {"point": " ".join([args.model, *args.assignments]), **provenance()}
+    print(pd.DataFrame([summary]).drop(columns=list(provenance())).to_markdown(index=False, floatfmt=".4g"))
+    write_parquet(pd.DataFrame([summary]), args.out)
+    if args.replicas_out:
+        write_parquet(runs, args.replicas_out)
 
 
 TRAJECTORY_KEYS = {
@@ -166,7 +188,7 @@ def cmd_fit_t0(args) -> None:
     from .analysis.fits import fit_t0
 
     table = pd.read_parquet(args.flowcurve)
-    fit = fit_t0(table, args.gdot_min, args.gdot_max, args.sigma_min, args.sigma_max)
+    fit = fit_t0(table, args.gdot_min, args.gdot_max, args.sigma_min, args.sigma_max, shape=args.shape)
     write_parquet(pd.DataFrame([{**fit, "scene": args.scene, **provenance()}]), args.out)
 
 
@@ -182,6 +204,8 @@ def cmd_fit_collapse(args) -> None:
     selection = {k: settings[k] for k in COLLAPSE_SELECTION if k in settings}
     search = {arg: settings[k] for k, arg in COLLAPSE_SEARCH.items() if k in settings}
     theory = (args.theory_psi, args.theory_inv_alpha) if args.theory_psi else None
+    if args.sigma_c_from:
+        search["sigma_c"] = float(read_parquets([args.sigma_c_from]).iloc[0]["sigma_c"])
     result, landscape = fit_collapse(select(pd.read_parquet(args.flowcurve), **selection), theory=theory, **search)
     row = {**result, "selection": json.dumps(selection), "scene": args.scene, **provenance()}
     write_parquet(pd.DataFrame([row]), args.out)
@@ -290,6 +314,24 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(func=cmd_simulate)
 
+    p = sub.add_parser(
+        "calibrate-errors",
+        help="run R independent replicas of one point: their scatter against their stated errors",
+        description="Run --replicas independent replicas of one point (seeds --first-seed, ...) and report the "
+        "scatter ratio std(means) / median(stated errors), 1 for honest error bars, with its 95 %% interval, and "
+        "the replicas' chi2/dof. Point arguments as for simulate.",
+        epilog=_parameter_help(),
+        formatter_class=raw,
+    )
+    p.add_argument("model")
+    p.add_argument("assignments", nargs="*", metavar="key=value")
+    p.add_argument("--replicas", type=int, default=16)
+    p.add_argument("--first-seed", type=int, default=1)
+    p.add_argument("--jobs", type=int, default=1, help="processes at once")
+    p.add_argument("--out", required=True, help="Parquet of the summary (one row)")
+    p.add_argument("--replicas-out", default="", help="Parquet of the replicas' results (optional)")
+    p.set_defaults(func=cmd_calibrate_errors)
+
     p = sub.add_parser("fftw-wisdom", help="measure the FFT plans of lattices of size L and write their FFTW wisdom")
     p.add_argument("L", type=int, nargs="+", help="lattice sizes")
     p.add_argument("--out", required=True, help="wisdom file (written atomically)")
@@ -315,6 +357,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--gdot-max", type=float, default=float("inf"))
     p.add_argument("--sigma-min", type=float, default=-float("inf"))
     p.add_argument("--sigma-max", type=float, default=float("inf"))
+    p.add_argument(
+        "--shape",
+        choices=["auto", "flat", "power_law"],
+        default="auto",
+        help="auto: flat (sigma_c, no beta) when sigma does not rise with gdot; flat: the low-rate plateau",
+    )
     p.add_argument("--scene", default="")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_fit_t0)
@@ -324,6 +372,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--settings", default="{}", help="a collapse_quality figure's config entry, as JSON")
     p.add_argument("--theory-psi", type=float, default=None, help="theory's psi, to report the measure there")
     p.add_argument("--theory-inv-alpha", type=float, default=None)
+    p.add_argument("--sigma-c-from", default="", help="a T = 0 fit (Parquet) whose sigma_c the fit holds fixed")
     p.add_argument("--scene", default="")
     p.add_argument("--out", required=True, help="Parquet of the fit (one row)")
     p.add_argument("--landscape", required=True, help="Parquet of the measure on the grid and the bootstrap replicas")

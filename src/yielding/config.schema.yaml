@@ -138,6 +138,13 @@ $defs:
         enum: [cuspy, smooth]
         default: cuspy
         description: "-V'(e) in an interval of width Delta: cuspy A (e0 - e), smooth A (Delta/2pi) sin(2pi (e0 - e)/Delta)"
+      disorder_seed:
+        type: integer
+        minimum: -1
+        default: -1
+        description: >
+          seed of the quenched disorder (the interval widths), apart from the noise's seed; -1 (the
+          default) takes the scene's seed, so every point of a scene sees one disorder sample
       L:
         type: integer
         minimum: 2
@@ -193,12 +200,13 @@ $defs:
         default: instantaneous
         description: "plastic events: instantaneous (the whole stress released in one step) or finite (duration ~ Exp(tau_off))"
       plastic_strain:
-        enum: [sigma/g0, sigma]
-        default: sigma/g0
+        enum: [sigma, sigma/g0]
+        default: sigma
         description: >
-          the plastic strain of an instantaneous event at stress sigma_i: sigma/g0 (SPEC 1b, the
-          site's stress goes to 0) or sigma (the relaxation dsigma_i/dt = -g0 sigma_i / tau applied
-          for one tau in one step: the site keeps (1 - g0) sigma_i)
+          the plastic strain of an instantaneous event at stress sigma_i: sigma (the paper's
+          model: the relaxation dsigma_i/dt = -g0 sigma_i / tau applied for one tau in one step,
+          the site keeps (1 - g0) sigma_i) or sigma/g0 (the whole stress released, the site to 0:
+          not the paper's model, its sigma_c is 0.577 against the paper's 0.8095)
       tau_off:
         type: number
         exclusiveMinimum: 0
@@ -316,6 +324,14 @@ $defs:
           gdot_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300}
           sigma_min: {type: number, default: -1.0e+300}
           sigma_max: {type: number, default: 1.0e+300}
+          shape:
+            enum: [auto, flat, power_law]
+            default: auto
+            description: >
+              auto: sigma_c and no beta when the candidates do not rise with gdot (within 2
+              errors of the slope), the power law otherwise; flat: sigma_c as the low-rate
+              plateau (the longest flat run from the lowest gdot), for a curve known to rise
+              too little for a power law (the instantaneous EPM); power_law: always the power law
       theory: {$ref: "#/$defs/theory"}
     allOf:
       - if: {properties: {model: {const: pt}}}
@@ -439,6 +455,13 @@ $defs:
               default: 9
               description: nodes per axis of each replica's global search
             seed: {type: integer, minimum: 0, default: 0, description: seed of the bootstrap's random stream}
+            sigma_c:
+              enum: [free, T0]
+              default: free
+              description: >
+                free: sigma_c is fitted with the exponents; T0: it is held at the scene's T = 0
+                fit (the paper's procedure, for a T = 0 curve that fixes sigma_c far better
+                than the thermal points can: the instantaneous EPM)
       - if: {properties: {kind: {const: js_form}}}
         then:
           additionalProperties: false

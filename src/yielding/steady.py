@@ -14,10 +14,15 @@ steps each). This module
    error ``sqrt(var * tau / m)`` of the mean of the ``m`` kept blocks, with
    ``n_eff = m / tau`` effective samples;
 4. runs the system in growing chunks until ``stderr <= rel_err * |mean|`` (or, if given,
-   ``stderr <= abs_err``) with at least ``min_eff`` effective samples and a settled
-   transient, or until ``t_max`` (recorded in ``stop_reason``). A system that reports
-   itself ``arrested`` (a finite athermal system that stopped flowing) ends the run with
-   mean 0 and error 0: a result, not a failure.
+   ``stderr <= abs_err``) with at least ``min_eff`` effective samples, a settled transient
+   and a kept part (after the transient) at least the system's ``min_time``, its slowest
+   physical scale (a model knows it, the series cannot: a run shorter than the time between
+   slips states a small error for a mean that has not seen one), first met after n samples
+   and met again after ``CONFIRM`` n (stopping at the first check that meets the target
+   would favour the runs whose error happens to look small), or until ``t_max`` (recorded in
+   ``stop_reason``). A system that
+   reports itself ``arrested`` (a finite athermal system that stopped flowing) ends the run
+   with mean 0 and error 0: a result, not a failure.
 """
 
 import logging
@@ -29,6 +34,7 @@ import numpy as np
 log = logging.getLogger(__name__)
 
 SOKAL_C = 5.0
+CONFIRM = 1.5  # a target first met after n samples must hold again after CONFIRM n
 
 
 @dataclass(frozen=True)
@@ -141,7 +147,10 @@ def mser_truncation(y: np.ndarray) -> tuple[int, bool]:
 
 
 def integrated_autocorrelation_time(y: np.ndarray, c: float = SOKAL_C) -> float:
-    """``tau = 1 + 2 sum_{t=1}^{M} rho(t)`` with Sokal's window, the smallest ``M >= c tau(M)``;
+    """``tau = 1 + 2 sum_{t=1}^{M} rho(t)`` with Sokal's window, the smallest ``M >= c tau(M)``,
+    times ``1 + (2M + 1)/n``, the first-order correction for the bias that subtracting the
+    sample mean puts in the autocovariances (Wolff 2004, Comput. Phys. Commun. 156, 143:
+    without it the error is about ``(M + 1/2)/n`` too small, 10 % at 100 effective samples);
     at least 1 (anticorrelation is not credited)."""
     n = len(y)
     z = y - y.mean()
@@ -154,7 +163,7 @@ def integrated_autocorrelation_time(y: np.ndarray, c: float = SOKAL_C) -> float:
     taus = 2.0 * np.cumsum(acf) - 1.0  # tau(M) = 1 + 2 sum_{t=1}^{M} rho(t)
     window = np.arange(n) >= c * taus
     M = int(np.argmax(window)) if window.any() else n - 1
-    return max(float(taus[M]), 1.0)
+    return max(float(taus[M]) * (1.0 + (2 * M + 1) / n), 1.0)
 
 
 def estimate(y: np.ndarray) -> Estimate:
@@ -169,9 +178,10 @@ def estimate(y: np.ndarray) -> Estimate:
     return Estimate(float(kept.mean()), stderr, m / tau, tau, d, len(y), settled)
 
 
-def target_met(est: Estimate, acc: Accuracy) -> str | None:
-    """``"rel_err"`` or ``"abs_err"`` (whichever target the estimate meets), else None."""
-    if not (est.settled and est.n_eff >= acc.min_eff):
+def target_met(est: Estimate, acc: Accuracy, covered: bool = True) -> str | None:
+    """``"rel_err"`` or ``"abs_err"`` (whichever target the estimate meets), else None; none
+    before the kept part of the run is ``covered`` (at least the system's ``min_time``)."""
+    if not (covered and est.settled and est.n_eff >= acc.min_eff):
         return None
     if est.rel_err <= acc.rel_err:
         return "rel_err"
@@ -191,10 +201,13 @@ def run_to_steady_state(
 ) -> SteadyState:
     """Run ``system`` until its steady-state mean meets ``acc`` or simulated time reaches ``acc.t_max``.
 
-    ``system`` has ``dt``, ``sample_steps``, ``steps``, ``time`` and ``advance(n)``, which
-    returns the means of up to ``n`` consecutive samples (fewer only if it sets its optional
-    ``arrested``). Chunks grow as a quarter of the run so far, so the run overshoots the
-    point where the target is met by at most a quarter. With a
+    ``system`` has ``dt``, ``sample_steps``, ``steps``, ``time``, ``burn_in``, ``min_time`` and
+    ``advance(n)``, which returns the means of up to ``n`` consecutive samples (fewer only if
+    it sets its optional ``arrested``). The samples of the first ``burn_in`` (the model's
+    relaxation from its start, at most half of ``t_max``) are dropped before MSER looks for
+    what transient is left: MSER cannot see a slow relaxation smaller than the noise. Chunks
+    grow as a quarter of the run so far; a target first met after n samples must hold again
+    after ``CONFIRM`` n. With a
     :class:`yielding.checkpoint.Checkpoint`, the run starts from it if it holds this point, and
     writes it between chunks when due; chunk sizes depend only on the samples done, so a
     resumed run ends exactly as an uninterrupted one.
@@ -202,15 +215,18 @@ def run_to_steady_state(
     series = BlockSeries()
     sample_time = system.sample_steps * system.dt
     max_samples = max(1, int(np.floor(acc.t_max / sample_time)))
+    burned = min(int(np.ceil(system.burn_in / sample_time)), max_samples // 2)
     done = 0
     saved = checkpoint.load(system) if checkpoint is not None else None
     if saved is not None:
         series.restore(saved)
         done = int(saved["done"])
     last_report = time.monotonic()
+    met_at = int(saved["met_at"]) if saved is not None and "met_at" in saved else 0  # samples when first met
     while True:
         chunk = int(min(max(first_chunk, done // 4), max_chunk, max_samples - done))
-        series.extend(system.advance(chunk))
+        samples = system.advance(chunk)
+        series.extend(samples[max(0, min(chunk, burned - done)) :])
         done += chunk
         if getattr(system, "arrested", False):
             log.info("t=%.4g steps=%d: the system stopped flowing -> stop (arrested)", system.time, system.steps)
@@ -228,8 +244,16 @@ def run_to_steady_state(
                 n_blocks=series.n,
                 block_time=series.width * sample_time,
             )
+        if done < max_samples and (done <= burned or series.n < 4):  # still in the burn-in
+            if checkpoint is not None and checkpoint.due():
+                checkpoint.save(system, series.state() | {"done": done, "met_at": met_at})
+            continue
         est = estimate(series.values)
-        reason = target_met(est, acc) or ("t_max" if done >= max_samples else None)
+        block_time = series.width * sample_time
+        met = target_met(est, acc, (est.n - est.truncated) * block_time >= system.min_time)
+        met_at = (met_at or done) if met else 0
+        confirmed = met if met and done >= CONFIRM * met_at else None
+        reason = confirmed or ("t_max" if done >= max_samples else None)
         now = time.monotonic()
         if reason or now - last_report >= report_every:
             last_report = now
@@ -245,14 +269,13 @@ def run_to_steady_state(
                 f" -> stop ({reason})" if reason else "",
             )
         if reason:
-            block_time = series.width * sample_time
             return SteadyState(
                 mean=est.mean,
                 stderr=est.stderr,
                 rel_err=est.rel_err,
                 n_eff=est.n_eff,
                 tau_int=est.tau * block_time,
-                t_transient=est.truncated * block_time,
+                t_transient=burned * sample_time + est.truncated * block_time,
                 t_sim=system.time,
                 steps=system.steps,
                 stop_reason=reason,
@@ -261,4 +284,4 @@ def run_to_steady_state(
                 block_time=block_time,
             )
         if checkpoint is not None and checkpoint.due():
-            checkpoint.save(system, series.state() | {"done": done})
+            checkpoint.save(system, series.state() | {"done": done, "met_at": met_at})

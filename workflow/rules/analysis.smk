@@ -41,6 +41,14 @@ def figure_settings(spec):
     return {k: v for k, v in spec.items() if k not in ("kind", "scenes", "caption")}
 
 
+def collapse_sigma_c_input(wildcards):
+    """The scene's T = 0 fit where its collapse fit holds sigma_c there (sigma_c: T0), else none."""
+    spec = analysis_figure("collapse_quality", wildcards.scene)
+    if spec.get("sigma_c", "free") == "T0":
+        return f"{RESULTS}/fits/{wildcards.scene}/T0.parquet"
+    return []
+
+
 def fit_settings(wildcards):
     return json.dumps(
         figure_settings(analysis_figure("collapse_quality", wildcards.scene))

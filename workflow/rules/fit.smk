@@ -19,7 +19,8 @@ rule fit_t0:
 
 rule fit_collapse:
     input:
-        f"{RESULTS}/flowcurves/{{scene}}.parquet",
+        flow=f"{RESULTS}/flowcurves/{{scene}}.parquet",
+        t0=collapse_sigma_c_input,
     output:
         fit=f"{RESULTS}/fits/{{scene}}/collapse.parquet",
         landscape=f"{RESULTS}/fits/{{scene}}/collapse_landscape.parquet",
@@ -32,8 +33,10 @@ rule fit_collapse:
     params:
         settings=fit_settings,
         theory=lambda w: theory_args(w, prefix="theory-"),
+        sigma_c=lambda w, input: f"--sigma-c-from {input.t0}" if input.t0 else "",
     shell:
-        "python -m yielding fit-collapse {input} --settings {params.settings:q} {params.theory}"
+        "python -m yielding fit-collapse {input.flow} --settings {params.settings:q} {params.theory}"
+        " {params.sigma_c}"
         " --scene {wildcards.scene} --out {output.fit} --landscape {output.landscape} 2> {log}"
 
 

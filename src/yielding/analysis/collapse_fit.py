@@ -25,6 +25,7 @@ MIN_PER_CURVE = 2
 MIN_POINTS = 6
 OVERLAP_FRACTION = 0.5  # at least this fraction of the points must lie inside another curve's range
 PENALTY = 1e12
+SIGMA_C_MARGIN = 0.25  # sigma_c is searched beyond the points' sigma range by this fraction of it on each side
 
 
 @dataclass(frozen=True)
@@ -176,6 +177,11 @@ def measure(c: Curves, psi: float, inv_alpha: float, sigma_c: float, n_min: int 
                     float(psi), float(inv_alpha), float(sigma_c), int(n_min))  # fmt: skip
 
 
+def overlap_minimum(c: Curves) -> int:
+    """The points S must count for a parameter point to count: half of them, 3 at least."""
+    return max(3, int(np.ceil(OVERLAP_FRACTION * len(c.T))))
+
+
 def _objective(c: Curves, n_min: int):
     """S as a function of (psi, 1/alpha, sigma_c)."""
 
@@ -226,19 +232,25 @@ def fit_collapse(
     boot_grid: int = 9,
     seed: int = 0,
     theory: tuple[float, float] | None = None,
+    sigma_c: float | None = None,
 ) -> tuple[dict, pd.DataFrame]:
     """Minimise S over psi in ``psi_range``, 1/alpha in ``inv_alpha_range`` and sigma_c in the
-    selected points' sigma range: the landscape ``min_sigma_c S`` on a ``grid x grid`` mesh, then
-    Nelder-Mead from its best node. A parameter point counts only where at least half the points
-    lie inside another curve's range; where none does, the fit is refused.
+    selected points' sigma range widened by ``SIGMA_C_MARGIN`` of it on each side (sigma_c may
+    lie above every thermal point), or held at ``sigma_c`` if given: the landscape
+    ``min_sigma_c S`` on a ``grid x grid`` mesh, then Nelder-Mead from its best node. A parameter
+    point counts only where at least half the points lie inside another curve's range; where
+    none does, the fit is refused.
 
     Uncertainties: half the central 68 % range of ``n_boot`` replicas, each the same global search
     (on a ``boot_grid`` mesh) over the points redrawn within their error bars times
     ``sqrt(max(1, S_min))``. Returns the result (a dict) and a long table of the landscape
     (``part = grid``) and the replicas (``part = bootstrap``).
     """
-    n_min = max(3, int(np.ceil(OVERLAP_FRACTION * len(c.T))))
-    bounds = [tuple(psi_range), tuple(inv_alpha_range), (float(c.sigma.min()), float(c.sigma.max()))]
+    n_min = overlap_minimum(c)
+    lo, hi = float(c.sigma.min()), float(c.sigma.max())
+    margin = SIGMA_C_MARGIN * (hi - lo)
+    window = (lo - margin, hi + margin) if sigma_c is None else (sigma_c, sigma_c)
+    bounds = [tuple(psi_range), tuple(inv_alpha_range), window]
     land, best, S_min = _global_min(_objective(c, n_min), bounds, grid)
     if S_min >= PENALTY:
         raise Refused(
@@ -271,6 +283,7 @@ def fit_collapse(
         "S_min": S_min,
         "error_scale": scale,
         "at_bound": bool(any(np.isclose(best[k], bounds[k][j]) for k in range(2) for j in range(2))),
+        "sigma_c_fixed": sigma_c is not None,
         "n_points": len(c.T),
         "n_overlap": measure(c, *best)[1],
         "n_temperatures": len(c.starts) - 1,

@@ -10,6 +10,8 @@ from ..errors import Refused
 from .least_squares import bootstrap, half_width, weighted_fit
 
 MIN_POINTS = 4
+MIN_FLAT_POINTS = 3  # a plateau is a run of at least this many points
+SHAPES = ("auto", "flat", "power_law")
 P_MIN = 0.05  # a run of points is described by the power law when its chi2 p-value reaches this
 N_BOOT = 400
 FLAT_Z = 2.0  # a measured sigma rising by less than this many errors of its slope is flat
@@ -75,7 +77,7 @@ def _flat(rows: pd.DataFrame, z: float = FLAT_Z) -> dict | None:
     below ``z`` standard errors, ``b < z err_b``, does not rise with gdot, so no power law with
     beta > 0 describes it; sigma_c is then the weighted mean, its error Birge-scaled."""
     measured, _, sigma, err = _data(rows)
-    if measured != "sigma":
+    if measured != "sigma" or len(rows) < 2:
         return None
     log_gdot = np.log(rows["gdot"].to_numpy(float))
     slope = weighted_fit(lambda x, a, b: a + b * x, log_gdot, sigma, err, (sigma.mean(), 0.0))
@@ -94,6 +96,20 @@ def _flat(rows: pd.DataFrame, z: float = FLAT_Z) -> dict | None:
         "rule": f"flat: d sigma / d ln gdot = {slope.params[1]:.3g} +- {slope.errors[1]:.2g} < {z:g} errors; "
         "sigma_c = weighted mean",
     }
+
+
+def _plateau(rows: pd.DataFrame) -> dict:
+    """The low-rate limit of a T = 0 curve that rises too little for a power law: the longest
+    run of points from the lowest gdot that is flat (:func:`_flat`), of ``MIN_FLAT_POINTS`` at
+    least; sigma_c is its weighted mean, with its Birge-scaled error."""
+    for length in range(len(rows), MIN_FLAT_POINTS - 1, -1):
+        flat = _flat(rows.iloc[:length])
+        if flat is not None:
+            return {**flat, "rows": rows.iloc[:length], "rule": f"low-rate plateau, {flat['rule']}"}
+    raise Refused(
+        f"T = 0 fit (shape flat): sigma rises with gdot already over the lowest {MIN_FLAT_POINTS} points; "
+        "no plateau to take sigma_c from"
+    )
 
 
 def _choose_run(rows: pd.DataFrame, p_min: float):
@@ -126,6 +142,7 @@ def fit_t0(
     p_min: float = P_MIN,
     n_boot: int = N_BOOT,
     seed: int = SEED,
+    shape: str = "auto",
 ) -> dict:
     """Weighted least-squares fit of ``gdot = A (sigma - sigma_c)^beta`` to flowing T = 0 points.
 
@@ -135,7 +152,14 @@ def fit_t0(
     ``*_err``: curvature errors for the stated error bars; ``*_boot_err``: half the central
     68 % range of ``n_boot`` refits of data drawn from the fit with the error bars times the
     Birge factor ``max(1, sqrt(chi2/dof))``.
+
+    ``shape``: ``auto`` takes the flat record (sigma_c, no beta) when all candidates are flat
+    and the power law otherwise; ``flat`` takes sigma_c as the low-rate plateau
+    (:func:`_plateau`), for a model whose curve is known to rise too little for a power law (the
+    instantaneous EPM); ``power_law`` never takes the flat record.
     """
+    if shape not in SHAPES:
+        raise Refused(f"T = 0 fit: shape = {shape!r}; one of {', '.join(SHAPES)}")
     g, s = table["gdot"], table["sigma"]
     keep = (table["T"] == 0) & (g > 0) & (g >= gdot_min) & (g <= gdot_max) & (s >= sigma_min) & (s <= sigma_max)
     candidates = table[keep]
@@ -146,9 +170,12 @@ def fit_t0(
         )
     measured = candidates["observable"].iloc[0]
     candidates = candidates.sort_values("gdot" if measured == "sigma" else "sigma")
-    flat = _flat(candidates)
+    if shape == "flat":
+        plateau = _plateau(candidates)
+        return _flat_record(plateau, plateau["rows"], len(candidates), p_min, n_boot)
+    flat = _flat(candidates) if shape == "auto" else None
     if flat is not None:
-        return _flat_record(flat, candidates, p_min, n_boot)
+        return _flat_record(flat, candidates, len(candidates), p_min, n_boot)
     (fit, model, x, err, bounds), rows, rule = _choose_run(candidates, p_min)
     samples = bootstrap(model, x, err, fit, n_boot, np.random.default_rng(seed), bounds)
     samples[:, 2] = np.exp(samples[:, 2])
@@ -183,7 +210,7 @@ def _points_used(rows: pd.DataFrame, n_candidates: int, rule: str, p_min: float,
             "sigma_max": float(sigma.max()), "measured": measured}  # fmt: skip
 
 
-def _flat_record(flat: dict, rows: pd.DataFrame, p_min: float, n_boot: int) -> dict:
+def _flat_record(flat: dict, rows: pd.DataFrame, n_candidates: int, p_min: float, n_boot: int) -> dict:
     """The T = 0 fit's record of a flat curve: sigma_c with its error, no beta (NaN), A infinite."""
     nan = float("nan")
     return {
@@ -203,7 +230,7 @@ def _flat_record(flat: dict, rows: pd.DataFrame, p_min: float, n_boot: int) -> d
         "chi2_dof": flat["chi2"] / flat["dof"],
         "p_value": float(chi2_law.sf(flat["chi2"], flat["dof"])),
         "error_scale": float(np.sqrt(max(1.0, flat["chi2"] / flat["dof"]))),
-        **_points_used(rows, len(rows), flat["rule"], p_min, n_boot, "sigma"),
+        **_points_used(rows, n_candidates, flat["rule"], p_min, n_boot, "sigma"),
     }
 
 

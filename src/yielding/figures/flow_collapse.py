@@ -5,7 +5,9 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.collapse import collapse
+from ..analysis.collapse_fit import measure, overlap_minimum, select
 from ..analysis.fits import effective_beta, sigma_T0
+from ..errors import Refused
 from .output import save, temperature_colors
 
 TITLES = {"lin": "flow curves", "log": "flow curves, log-lin", "collapse": "collapse"}
@@ -67,6 +69,17 @@ def _collapse_panel(ax, table, sigma_c, psi, inv_alpha, colors, fontsize=10) -> 
     return scaled
 
 
+def collapse_S(table: pd.DataFrame, sigma_c: float, psi: float, inv_alpha: float) -> float:
+    """The collapse measure S (:func:`yielding.analysis.collapse_fit.measure`) of the flowing
+    T > 0 points at these exponents and sigma_c, or NaN where the curves do not overlap enough."""
+    try:
+        c = select(table)
+    except Refused:
+        return float("nan")
+    S, _ = measure(c, psi, inv_alpha, sigma_c, overlap_minimum(c))
+    return S if S < 1e12 else float("nan")
+
+
 def _effective_beta_inset(ax, table, sigma_c, inv_alpha, dsigma, colors) -> pd.DataFrame:
     """Inset: the collapse with beta fitted over ``dsigma`` = [low, high] of sigma - sigma_c at T = 0,
     alpha kept and ``psi = beta / alpha`` (Fig. 4)."""
@@ -105,9 +118,10 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
                 p, ia, what = other["psi"], other["inv_alpha"], other.get("title", "collapse")
             else:
                 p, ia, what = psi, inv_alpha, "collapse"
-            parts = [_collapse_panel(ax, table, sigma_c, p, ia, colors)]
+            S = collapse_S(table, sigma_c, p, ia)
+            parts = [_collapse_panel(ax, table, sigma_c, p, ia, colors).assign(S=S)]
             ax.legend(fontsize=7)
-            title = rf"{what}, $\psi$ = {p:.4g}, $1/\alpha$ = {ia:.4g}, $\sigma_c$ = {sigma_c:.4f}"
+            title = rf"{what}, $\psi$ = {p:.4g}, $1/\alpha$ = {ia:.4g}, $\sigma_c$ = {sigma_c:.4f}: S = {S:.3g}"
             if panel == "collapse" and "effective_beta" in spec:
                 parts.append(_effective_beta_inset(ax, table, sigma_c, inv_alpha, spec["effective_beta"], colors))
         else:

@@ -12,12 +12,13 @@ in a step (never evaluated at T = 0). Two kinds of event:
   ``1/tau_off``: probability ``q = 1 - exp(-dt/tau_off)`` a step, i.e. it stays active a
   Geometric(q) number of steps (the exponential law sampled at the steps), drawn once when
   it activates; it then gets a new threshold;
-- instantaneous: in the step it activates, a site releases its whole stress, plastic strain
-  ``sigma_i / g0``, so ``sigma += G * (sigma_A / g0)`` over the set A of sites that yield:
-  a lone event sets its own stress to 0 and lowers the mean by ``kappa sigma_i / (g0 N)``
-  (SPEC 1b). With ``plastic_strain: sigma`` the strain is ``sigma_i`` instead (the relaxation
-  ``dsigma_i/dt = -g0 sigma_i / tau`` for one tau, in one step): the site keeps ``(1 - g0)
-  sigma_i`` and the mean drops by ``kappa sigma_i / N``.
+- instantaneous (the paper's Figs. 3, 5, 9c): in the step it activates, a site applies the
+  relaxation ``dsigma_i/dt = -g0 sigma_i / tau`` for one tau, plastic strain ``sigma_i``, so
+  ``sigma += G * sigma_A`` over the set A of sites that yield: a lone event leaves its site
+  ``(1 - g0) sigma_i`` and lowers the mean by ``kappa sigma_i / N``; the site is at once
+  inactive with a new threshold. The option ``plastic_strain: sigma/g0`` releases the whole
+  stress instead (the site to 0, the mean by ``kappa sigma_i / (g0 N)``): not the paper's
+  model (its sigma_c is 0.577, the paper's 0.8095).
 
 One step of the fixed-step integrator: load every site by ``mu gdot dt`` (a global offset,
 ``sigma_i = s_i + load``); decide the activations; record the mean stress averaged over the
@@ -67,6 +68,8 @@ CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CU
 QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch
 RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
 RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
+MIN_STRAIN = 5.0  # a run keeps, after its burn-in, at least this strain: each site yields several times
+BURN_IN_STRAIN = 8.0  # the relaxation from the start (zero stress, fresh thresholds): dropped before MSER
 
 
 @njit(cache=True, inline="always")
@@ -694,6 +697,9 @@ class EPMSystem:
         self.ffts = 0
         strain = 0.01  # a sample spans a strain of 0.01, and at least a unit of time
         self.sample_steps = max(1, round(max(1.0, strain / self.gdot if self.gdot > 0 else 1.0) / self.dt))
+        self.min_time = MIN_STRAIN / self.gdot if self.gdot > 0 else 0.0
+        # from zero stress the mean relaxes over a strain of 2 to 8 (python benchmarks/epm_relaxation.py)
+        self.burn_in = BURN_IN_STRAIN / self.gdot if self.gdot > 0 else 0.0
         self._acc, self._fill = 0.0, 0
         self._quiet = False  # no site active after the last step: a quiet stretch may follow
         self._run, self._streak = float(RUN_MIN), 0  # quiet runs: their running mean, the current one

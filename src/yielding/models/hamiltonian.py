@@ -172,6 +172,8 @@ class HamiltonianSystem:
             self._row = rows  # empty: refill before the first step
         self.steps = 0
         self.sample_steps = max(1, round(1.0 / self.dt))
+        self.min_time = 0.0  # stress-controlled: no strain scale to wait for (t_max and min_eff bound the run)
+        self.burn_in = 0.0  # a chain starts from its neighbour's state: MSER finds what transient is left
         self.arrested = False
 
     @property
@@ -265,7 +267,8 @@ def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> 
     from ..config import fmt
 
     rng = point_rng(seed, fmt(T), fmt(drive))
-    system = HamiltonianSystem(params, T, drive, rng, disorder_key(seed), state)
+    disorder = seed if params["disorder_seed"] < 0 else params["disorder_seed"]
+    system = HamiltonianSystem(params, T, drive, rng, disorder_key(disorder), state)
     if state is None and params["flow_time"] > 0:
         system.run(round(params["flow_time"] / system.dt), sigma=params["flow_sigma"])
         system.steps = 0

@@ -169,6 +169,9 @@ def _kernel(potential: int):
     return run
 
 
+MIN_PERIODS = 20.0  # a run keeps, after its transient, at least this many periods of strain
+
+
 class PTSystem:
     """One particle at fixed temperature ``T`` and strain rate ``gdot``, starting at x = w = 0."""
 
@@ -203,6 +206,9 @@ class PTSystem:
         self._period = np.zeros(1, dtype=np.int64)  # n
         self.steps = 0
         self.sample_steps = max(1, round(1.0 / dt))
+        # the slowest scale: the time between slips, a period of the potential at rate gdot
+        self.min_time = MIN_PERIODS / gdot if gdot > 0 else 0.0
+        self.burn_in = 0.0  # it forgets x = w = 0 within a period: MSER finds that transient
 
     @property
     def time(self) -> float:
