@@ -4,11 +4,17 @@
 # e.g. `snakemake --cores 2 results/figures/fig06_1pla1.pdf`.
 
 
-# The default config, unless one is given with --configfile (which would otherwise be
-# merged into this one, scenes and figures included).
-if not config:
+from snakemake.utils import min_version
 
-    configfile: "config/config.yaml"
+min_version("9.0")
+
+
+# The default config, unless one is given with --configfile (which would otherwise be
+# merged into this one, scenes and figures included); --config key=value overrides single
+# keys of whichever is in force.
+if not workflow.overwrite_configfiles:
+
+    configfile: f"{workflow.basedir}/config/config.yaml"
 
 
 include: "workflow/rules/common.smk"
@@ -25,3 +31,15 @@ rule all:
         all_figures(),
         f"{RESULTS}/summary.md",
         f"{RESULTS}/summary.parquet",
+
+
+# Short targets: `snakemake --cores 2 fig06` for results/figures/fig06_1pla1.pdf (and its .png
+# and numbers), `summary` (a rule) for the summary; `snakemake --list-target-rules` lists them.
+for _fig in config["figures"]:
+
+    rule:
+        name:
+            _fig.split("_")[0]
+        input:
+            [f"{RESULTS}/figures/{_fig}.{ext}" for ext in ("pdf", "png", "parquet")],
+        localrule: True

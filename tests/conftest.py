@@ -28,7 +28,9 @@ def snakemake_exe():
 
 
 def snakemake_call(exe, cwd, *args) -> tuple[list[str], dict]:
-    """The command and environment of a Snakemake run of this workflow in ``cwd``, with this
-    interpreter's environment first on PATH (the jobs call `python`)."""
-    env = {**os.environ, "PATH": os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")])}
-    return [exe, "-s", str(ROOT / "Snakefile"), "-d", str(cwd), *args], env
+    """The command and environment of a Snakemake run of this workflow in ``cwd``: PATH
+    without this interpreter's folder, as in a shell where the venv is not activated (the
+    jobs must run the interpreter that runs Snakemake, not the first `python` on PATH)."""
+    here = str(Path(sys.executable).parent)
+    path = os.pathsep.join(p for p in os.environ.get("PATH", "").split(os.pathsep) if p != here)
+    return [exe, "-s", str(ROOT / "Snakefile"), "-d", str(cwd), *args], {**os.environ, "PATH": path}

@@ -100,14 +100,22 @@ def test_code_is_linted_and_formatted(command):
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
-def test_conda_env_pins_match_requirements():
+def test_conda_env_pins_match_requirements_and_installs_the_package():
+    """The conda env has requirements.txt's pins and installs this checkout (pip resolves the
+    path from the env file's folder), so its jobs need no PYTHONPATH."""
     pins = dict(line.split("==") for line in (ROOT / "requirements.txt").read_text().split() if "==" in line)
     pins = {k.lower(): v for k, v in pins.items()}
-    env = yaml.safe_load((ROOT / "workflow" / "envs" / "yielding.yaml").read_text())
-    for dep in env["dependencies"]:
+    folder = ROOT / "workflow" / "envs"
+    env = yaml.safe_load((folder / "yielding.yaml").read_text())
+    conda = [dep for dep in env["dependencies"] if isinstance(dep, str)]
+    for dep in conda:
         name, _, version = dep.partition("=")
-        if name != "python":
+        if name not in ("python", "pip"):
             assert pins[name.lower()] == version, name
+    (pip,) = [dep["pip"] for dep in env["dependencies"] if isinstance(dep, dict)]
+    editable = [arg.removeprefix("--editable=") for arg in pip if arg.startswith("--editable=")]
+    assert "--no-deps" in pip and [(folder / e).resolve() for e in editable] == [ROOT]
+    assert "PYTHONPATH" not in "".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
 
 
 @pytest.fixture(scope="module")

@@ -16,8 +16,9 @@ from pathlib import Path
 
 import jsonschema
 import pandas as pd
+import pyarrow
 
-from . import SOURCE_DIGEST
+from . import SOURCE_DIGEST, __version__
 from . import config as cfg
 from .checkpoint import Checkpoint, point_key
 from .errors import NonFiniteState, Refused
@@ -63,6 +64,9 @@ def parse_assignments(model: str, assignments: list[str], extra: dict) -> dict:
         values[key] = _parse_value(text)
     cfg.check_finite(values)
     schema = _point_schema(model, extra)
+    for key in schema["required"]:
+        if key not in values:
+            raise cfg.ConfigError(f"model {model}: the argument {key}=VALUE is required")
     for key in values:
         if key not in schema["properties"]:
             raise cfg.ConfigError(f"key {key!r} is unknown for model {model}; keys: {sorted(schema['properties'])}")
@@ -287,6 +291,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="yielding", description=__doc__, formatter_class=argparse.RawTextHelpFormatter
     )
     parser.add_argument("--log-level", default="INFO", help="logging level (stderr)")
+    parser.add_argument("--version", action="version", version=f"yielding {__version__} (sources {SOURCE_DIGEST[:16]})")
     sub = parser.add_subparsers(dest="command", required=True)
 
     raw = argparse.RawDescriptionHelpFormatter
@@ -426,6 +431,12 @@ def main(argv=None) -> int:
         args.func(args)
     except (cfg.ConfigError, Refused) as err:
         print(f"yielding {args.command}: {err}", file=sys.stderr)
+        return 2
+    except (FileNotFoundError, IsADirectoryError) as err:  # an input file the command was given
+        print(f"yielding {args.command}: no such file: {err.filename or err}", file=sys.stderr)
+        return 2
+    except pyarrow.ArrowInvalid as err:  # an input that is not a Parquet file
+        print(f"yielding {args.command}: not a readable Parquet file: {str(err).splitlines()[0]}", file=sys.stderr)
         return 2
     except NonFiniteState as err:  # the run went wrong: say where, write nothing
         print(f"yielding {args.command}: {err}", file=sys.stderr)

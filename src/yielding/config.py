@@ -95,6 +95,9 @@ def error_message(error: jsonschema.ValidationError) -> str:
     error = _leaf(error)
     where = key_path(error.absolute_path)
     value = error.instance
+    if error.validator == "required":
+        missing = sorted(set(error.validator_value) - set(value)) if isinstance(value, dict) else []
+        return f"config key {where}: missing {', '.join(repr(k) for k in missing) or error.message} (required)"
     if error.validator == "additionalProperties":
         keys = sorted(error.schema.get("properties", {}))
         unknown = sorted(set(value) - set(keys)) if isinstance(value, dict) else value

@@ -190,6 +190,13 @@ def target_met(est: Estimate, acc: Accuracy, covered: bool = True) -> str | None
     return None
 
 
+def eta(est: Estimate, acc: Accuracy, done: int, max_samples: int, elapsed: float) -> float:
+    """Wall seconds left, if the error falls as 1/sqrt(samples): the samples that meet the
+    relative target (and ``min_eff``), at most ``max_samples``, at the pace so far."""
+    need = done * max((est.rel_err / acc.rel_err) ** 2 if acc.rel_err > 0 else 1.0, acc.min_eff / max(est.n_eff, 1e-9))
+    return elapsed * max(0.0, min(need, max_samples) / done - 1.0)
+
+
 def run_to_steady_state(
     system,
     acc: Accuracy,
@@ -221,7 +228,7 @@ def run_to_steady_state(
     if saved is not None:
         series.restore(saved)
         done = int(saved["done"])
-    last_report = time.monotonic()
+    start = last_report = time.monotonic()
     met_at = int(saved["met_at"]) if saved is not None and "met_at" in saved else 0  # samples when first met
     while True:
         chunk = int(min(max(first_chunk, done // 4), max_chunk, max_samples - done))
@@ -258,15 +265,19 @@ def run_to_steady_state(
         if reason or now - last_report >= report_every:
             last_report = now
             log.info(
-                "t=%.4g steps=%d mean=%.6g rel_err=%.3g n_eff=%.1f transient=%d/%d blocks%s",
+                "t=%.4g steps=%d mean=%.6g rel_err=%.3g (target %.3g) n_eff=%.1f (min %d) transient=%d/%d blocks%s",
                 system.time,
                 system.steps,
                 est.mean,
                 est.rel_err,
+                acc.rel_err,
                 est.n_eff,
+                acc.min_eff,
                 est.truncated,
                 est.n,
-                f" -> stop ({reason})" if reason else "",
+                f" -> stop ({reason})"
+                if reason
+                else f", about {eta(est, acc, done, max_samples, now - start):.0f} s left",
             )
         if reason:
             return SteadyState(

@@ -1,4 +1,5 @@
-# For `snakemake --sdm conda`: the same pins as requirements.txt (a test checks they agree).
+# For `snakemake --sdm conda`: the same pins as requirements.txt (a test checks they agree),
+# and the package itself from this checkout (pip resolves the path from this file's folder).
 channels:
   - conda-forge
 dependencies:
@@ -12,3 +13,7 @@ dependencies:
   - pyfftw=0.15.1
   - pyyaml=6.0.4
   - jsonschema=4.26.0
+  - pip
+  - pip:
+      - --no-deps
+      - --editable=../..

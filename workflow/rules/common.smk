@@ -1,11 +1,11 @@
 # Config loading and validation, and the helpers that turn a config into target lists.
 import json
-import os
 import shlex
 import sys
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
+from snakemake.settings.types import DeploymentMethod
 from snakemake.utils import validate
 
 SRC = Path(workflow.basedir) / "src"
@@ -32,14 +32,19 @@ def _validated(config):
 
 _validated(config)
 RESULTS = config["results"]
-# Jobs run `python -m yielding` from this checkout's src/, whichever environment (.venv,
-# --sdm conda, a cluster node) provides the dependencies.
-os.environ.update(PYTHONPATH=str(SRC))
+# The rules' `python` is the interpreter that runs Snakemake, not whatever `python` comes first
+# on PATH (a shell function in every job's bash, before the rule's command); with
+# `--sdm conda` it is the job's conda environment's, which installs the package itself.
+if DeploymentMethod.CONDA not in workflow.deployment_settings.deployment_method:
+    # braces doubled: Snakemake formats the prefix as it formats commands
+    shell.prefix(
+        "set -euo pipefail; python() {{ " + shlex.quote(sys.executable) + ' "$@"; }}; '
+    )
 
 
 wildcard_constraints:
     scene=r"[A-Za-z][A-Za-z0-9_]*",
-    fig=r"fig[0-9]{2}_[A-Za-z0-9_]+",
+    fig="|".join(config["figures"]),  # a figure the config does not define has no rule
     T=r"[0-9.e+-]+",
     drive=r"gdot|sigma",
     value=r"[0-9.e+-]+",
@@ -92,6 +97,10 @@ def fit_range_args(wildcards):
 
 
 def figure_spec(fig):
+    if fig not in config["figures"]:
+        raise WorkflowError(
+            f"figure {fig!r} is not in the config; its figures: {', '.join(config['figures'])}"
+        )
     return config["figures"][fig]
 
 
