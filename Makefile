@@ -1,6 +1,7 @@
 # make reproduce: set up .venv from pinned requirements, then run every figure.
 # make test: the same set-up, then the tests (unit, physics, and the workflow on config/ci.yaml).
 # make test-slurm: config/ci.yaml on a one-node SLURM cluster on localhost against a local run (root).
+# make docs: the docs site in site/ (mkdocs), its results page made from results/.
 PYTHON ?= python3
 VENV := .venv
 BIN := $(abspath $(VENV))/bin
@@ -8,7 +9,7 @@ STAMP := $(VENV)/.installed
 CORES ?= 2
 export PATH := $(BIN):$(PATH)
 
-.PHONY: reproduce test test-slurm lint format bench clean
+.PHONY: reproduce test test-slurm docs lint format bench clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +27,14 @@ test: $(STAMP)
 test-slurm: $(STAMP)
 	tests/slurm/run.sh
 
+# The docs site in site/: the config reference from the schema, the results page from results/
+# (a placeholder before the first run), then mkdocs, warning-free.
+docs: $(STAMP)
+	cp config/README.md docs/config.md
+	if [ -f results/summary.parquet ]; then yielding report results --out docs/results.md; \
+	else printf '# Results of the run\n\nNo run yet: `make reproduce`, then `make docs`.\n' > docs/results.md; fi
+	NO_MKDOCS_2_WARNING=1 mkdocs build --strict --quiet
+
 lint: $(STAMP)
 	ruff check .
 	ruff format --check .
@@ -41,4 +50,4 @@ bench: $(STAMP)
 	python benchmarks/bench_pt.py
 
 clean:
-	rm -rf results .snakemake
+	rm -rf results .snakemake site docs/config.md docs/results.md

@@ -1,8 +1,8 @@
-"""How the EPM's flow-curve point depends on the time step dt.
+"""How the EPM's flow-curve point with finite events depends on the time step dt.
 
-Finite events integrate an ODE: sigma(dt) should converge as dt -> 0. Instantaneous events
-release a site's whole stress in the step it yields, so dt is the time one generation of an
-avalanche takes: a physical parameter, which the table shows the result depends on.
+Finite events integrate an ODE: sigma(dt) should converge as dt -> 0. (For instantaneous
+events dt is the time one avalanche generation takes, a physical parameter: its study is
+``benchmarks/epm_instantaneous.py --study dt``.)
 
     python benchmarks/epm_convergence.py [--L 32] [--rel-err 1e-3] [--jobs 2]
 """
@@ -18,7 +18,7 @@ from yielding.io import write_parquet
 from yielding.models import epm
 from yielding.steady import Accuracy, run_to_steady_state
 
-CASES = [("finite", dt) for dt in (0.1, 0.05, 0.025, 0.0125)] + [("instantaneous", dt) for dt in (1.0, 0.3, 0.1, 0.03)]
+CASES = [("finite", dt) for dt in (0.1, 0.05, 0.025, 0.0125)]
 
 
 def run(task):

@@ -13,7 +13,7 @@ scenes:
     accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
     fit_T0: {sigma_max: 0.66}
     seed: 1
-    # the theory's exponents (SPEC 1c; beta = psi / (1/alpha)) and the paper's values
+    # the theory's exponents (beta = psi / (1/alpha)) and the paper's values
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.7142, beta: 1.5}}
   ham_smooth:  # Fig. 2: Hamiltonian model, smooth (sinusoidal) potentials (paper: 256^2)
     model: hamiltonian
@@ -157,7 +157,7 @@ figures:
     kind: js_form
     scenes: [ham_smooth]
     gdot: [0.002, 0.004, 0.008, 0.016, 0.032]
-    caption: "Fig. 8: Hamiltonian, smooth potentials: sigma(T) at fixed gdot; Eqs. interpolacion, interpolacion_full"
+    caption: "Fig. 8: Hamiltonian, smooth potentials: sigma(T) at fixed gdot; Johnson-Samwer fits, log and regularised forms"
   fig09_log23:
     kind: master_curve
     scenes: [pt_smooth, ham_smooth, epm_inst]

@@ -1,5 +1,6 @@
 import os
 import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -34,3 +35,13 @@ def snakemake_call(exe, cwd, *args) -> tuple[list[str], dict]:
     here = str(Path(sys.executable).parent)
     path = os.pathsep.join(p for p in os.environ.get("PATH", "").split(os.pathsep) if p != here)
     return [exe, "-s", str(ROOT / "Snakefile"), "-d", str(cwd), *args], {**os.environ, "PATH": path}
+
+
+@pytest.fixture(scope="session")
+def ci_run(snakemake_exe, tmp_path_factory):
+    """A real run of config/ci.yaml (every scene kind and figure), shared by the tests that read it."""
+    work = tmp_path_factory.mktemp("ci_run")
+    cmd, env = snakemake_call(snakemake_exe, work, "--configfile", str(ROOT / "config" / "ci.yaml"), "--cores", "2")
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    assert proc.returncode == 0, proc.stderr[-5000:]
+    return work / "results"

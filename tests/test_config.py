@@ -155,13 +155,13 @@ SECTIONS = {"pt_params": "### The Prandtl-Tomlinson model", "hamiltonian_params"
 
 
 @pytest.mark.parametrize("group", sorted(SECTIONS))
-def test_readme_parameter_tables_match_the_schema(group):
-    """Every parameter is documented in its README section with the schema's default."""
-    readme = (ROOT / "README.md").read_text()
+def test_docs_parameter_tables_match_the_schema(group):
+    """Every parameter is documented in its section of the docs' models page with the schema's default."""
+    readme = (ROOT / "docs" / "models.md").read_text()
     section = readme[readme.index(SECTIONS[group]) :].split("\n### ")[0].split("\n## ")[0]
     for key, sub in ycfg.load_schema()["$defs"][group]["properties"].items():
         rows = [line for line in section.splitlines() if line.startswith(f"| `{key}` |")]
-        assert rows, f"README documents no {key} under {SECTIONS[group]}"
+        assert rows, f"docs/models.md documents no {key} under {SECTIONS[group]}"
         shown = rows[0].split("|")[2].strip()
         default = sub["default"]
         assert (shown == default) if isinstance(default, str) else float(shown) == pytest.approx(default), key

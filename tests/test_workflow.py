@@ -118,14 +118,6 @@ def test_conda_env_pins_match_requirements_and_installs_the_package():
     assert "PYTHONPATH" not in "".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
 
 
-@pytest.fixture(scope="module")
-def ci_run(snakemake_exe, tmp_path_factory):
-    work = tmp_path_factory.mktemp("ci_run")
-    proc = snakemake(snakemake_exe, "--configfile", str(ROOT / "config" / "ci.yaml"), "--cores", "2", cwd=work)
-    assert proc.returncode == 0, proc.stderr[-5000:]
-    return work / "results"
-
-
 @pytest.mark.workflow
 def test_ci_run_makes_its_figures(ci_run):
     for fig in CI_FIGURES:
@@ -217,7 +209,7 @@ def test_ci_run_summarises_every_theory_scene_and_the_analysis_fits(ci_run):
         ("ham_smooth", "master_curve"),
     }  # fmt: skip
     text = (ci_run / "summary.md").read_text()
-    assert all(f"| {scene}" in text for scene in theory_scenes) and "Eq. interpolacion_full" in text
+    assert all(f"| {scene}" in text for scene in theory_scenes) and "Johnson-Samwer, regularised" in text
     landscape = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "collapse_landscape.parquet")
     assert (landscape["part"] == "grid").sum() == 9 * 9 and (landscape["part"] == "bootstrap").sum() <= 20
     fig9 = pd.read_parquet(ci_run / "figures" / "fig09_log23.parquet")

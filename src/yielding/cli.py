@@ -271,6 +271,21 @@ def cmd_show(args) -> None:
     print(table.to_markdown(index=False, floatfmt=args.floatfmt))
 
 
+def cmd_report(args) -> None:
+    from .report import results_page
+
+    summary = Path(args.results) / "summary.parquet"
+    if not summary.exists():
+        raise cfg.ConfigError(f"{summary} does not exist: run the workflow first (make reproduce)")
+    write_bytes(results_page(Path(args.results)).encode(), args.out)
+
+
+def cmd_config_reference(args) -> None:
+    from .report import config_reference
+
+    write_bytes((config_reference() + "\n").encode(), args.out)
+
+
 def cmd_check_config(args) -> None:
     import yaml
 
@@ -310,7 +325,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="resume from this checkpoint (.npz) if it holds this point; write it while running",
     )
     p.add_argument(
-        "--checkpoint-every", type=float, default=600.0, help="wall seconds between checkpoints (default 600)"
+        "--checkpoint-every",
+        type=float,
+        default=300.0,
+        help="wall seconds between checkpoints (default 300, as the config)",
     )
     p.add_argument(
         "--fftw-wisdom",
@@ -385,7 +403,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     for name, func, what in (
         ("fit-master-curve", cmd_fit_master_curve, "fit y = [C^-1 ln(C'/x^kappa + 1)]^(1/alpha) to the master curve"),
-        ("fit-johnson-samwer", cmd_fit_johnson_samwer, "fit sigma(gdot, T) at fixed gdot by Eqs. interpolacion(_full)"),
+        (
+            "fit-johnson-samwer",
+            cmd_fit_johnson_samwer,
+            "fit sigma(gdot, T) at fixed gdot by the Johnson-Samwer forms (log, regularised)",
+        ),
     ):
         p = sub.add_parser(name, help=what)
         p.add_argument("flowcurve")
@@ -417,6 +439,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--columns", default="", help="comma-separated columns to show")
     p.add_argument("--floatfmt", default=".4g")
     p.set_defaults(func=cmd_show)
+
+    p = sub.add_parser("report", help="the docs' results page, made from a run's results folder")
+    p.add_argument("results", help="the run's results folder (with summary.parquet)")
+    p.add_argument("--out", required=True, help="Markdown file (written atomically)")
+    p.set_defaults(func=cmd_report)
+
+    p = sub.add_parser("config-reference", help="the config reference (config/README.md), made from the schema")
+    p.add_argument("--out", required=True, help="Markdown file (written atomically)")
+    p.set_defaults(func=cmd_config_reference)
 
     p = sub.add_parser("check-config", help="validate a config file and count its points")
     p.add_argument("config")

@@ -20,11 +20,13 @@ properties:
       wall seconds between a running point's checkpoints (results/checkpoints/, removed when
       the point is done); a killed job started again resumes from its last one
   scenes:
+    description: the scenes, by name (a name is a letter, then letters, digits or _)
     type: object
     minProperties: 1
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
     additionalProperties: {$ref: "#/$defs/scene"}
   figures:
+    description: the figures, by their target name figNN_LABEL (results/figures/figNN_LABEL.pdf)
     type: object
     propertyNames: {pattern: "^fig[0-9]{2}_[A-Za-z0-9_]+$"}
     additionalProperties: {$ref: "#/$defs/figure"}
@@ -52,6 +54,9 @@ $defs:
             maxItems: 3
 
   accuracy:
+    description: >
+      When a point's steady-state run stops: its relative (or absolute) error target, with at
+      least min_eff effective samples, or at t_max.
     type: object
     additionalProperties: false
     default: {}
@@ -79,7 +84,7 @@ $defs:
         description: an absolute standard error that also counts as the target met (0 switches it off)
 
   pt_params:
-    description: Prandtl-Tomlinson particle (SPEC 1c)
+    description: Prandtl-Tomlinson particle with mechanical and thermal noise (see the docs, Models)
     type: object
     additionalProperties: false
     default: {}
@@ -129,7 +134,7 @@ $defs:
         description: Euler-Maruyama time step
 
   hamiltonian_params:
-    description: 2D Hamiltonian model with disordered potentials (SPEC 1a)
+    description: 2D Hamiltonian model with disordered potentials (see the docs, Models)
     type: object
     additionalProperties: false
     default: {}
@@ -178,7 +183,7 @@ $defs:
         description: time at flow_sigma before an independent start is measured (0 starts from e = 0)
 
   epm_params:
-    description: 2D elasto-plastic model with Arrhenius activation (SPEC 1b)
+    description: 2D elasto-plastic model with Arrhenius activation (see the docs, Models)
     type: object
     additionalProperties: false
     default: {}
@@ -244,7 +249,7 @@ $defs:
 
   theory:
     description: >
-      The theory's exponents for the scene (SPEC 1c; beta = psi / (1/alpha)) and the paper's values
+      The theory's exponents for the scene (beta = psi / (1/alpha)) and the paper's values
       where it gives them: the summary compares the fits with them, Figs. 8 and 9 scale with them.
     type: object
     additionalProperties: false
@@ -282,6 +287,10 @@ $defs:
     maxItems: 2
 
   scene:
+    description: >
+      One model at several temperatures over a grid of driving values (gdot for pt and epm,
+      sigma for hamiltonian), with its parameters (params: the model's group below), accuracy,
+      seed, and the theory it is compared with.
     type: object
     additionalProperties: false
     required: [model, temperatures, seed]
@@ -292,6 +301,7 @@ $defs:
       params:
         type: object
         default: {}
+        description: the model's parameters (its group below); unset ones take their defaults
       temperatures:
         type: array
         minItems: 1

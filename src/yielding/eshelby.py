@@ -1,6 +1,6 @@
 """The Eshelby propagator on an L x L periodic lattice, and its application through pyFFTW.
 
-Conventions (SPEC 1), written once here and checked by ``tests/test_eshelby.py``:
+Conventions, written once here and checked by ``tests/test_eshelby.py``:
 
     G_q = -4 qx^2 qy^2 / (qx^2 + qy^2)^2     for q != 0,   G_0 = q0 (model-specific)
 

@@ -6,8 +6,8 @@ import pandas as pd
 
 Z_MAX = 2.0  # theory lies inside our uncertainty when |fit - theory| <= Z_MAX standard errors (95 %)
 D2_MAX = 6.18  # the same for (psi, 1/alpha) together: 95 % region of a 2-dimensional normal law
-JS_FORMS = {"js_log": ("Eq. interpolacion", ["C0", "C", "C_prime"]),
-            "js_regularised": ("Eq. interpolacion_full", ["C", "C_prime", "kappa"])}  # fmt: skip
+JS_FORMS = {"js_log": ("Johnson-Samwer, log form", ["C0", "C", "C_prime"]),
+            "js_regularised": ("Johnson-Samwer, regularised", ["C", "C_prime", "kappa"])}  # fmt: skip
 NAMES = {"C0": "C0", "C": "C", "C_prime": "C'", "kappa": "kappa"}
 PAPER_KEYS = {"js_log": "johnson_samwer_log", "js_regularised": "johnson_samwer_regularised"}
 
@@ -69,7 +69,10 @@ def constants(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
     """The master-curve and Johnson-Samwer fits: one row per scene and form, with the paper's
     constants (``paper_*``) where the scene's theory entry gives them."""
     out = []
-    forms = {"master_curve": ("master curve, Eq. interpolacion_adimensional", ["C", "C_prime", "kappa"]), **JS_FORMS}
+    forms = {
+        "master_curve": ("master curve y = [C^-1 ln(C'/x^kappa + 1)]^(1/alpha)", ["C", "C_prime", "kappa"]),
+        **JS_FORMS,
+    }
     for (scene, fit), rows in fits[fits["fit"].isin(list(forms))].groupby(["scene", "fit"], sort=False):
         r = rows.iloc[-1]
         label, keys = forms[fit]

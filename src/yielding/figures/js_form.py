@@ -39,9 +39,9 @@ def js_form(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
         ax.plot(T, s_full, "-", color="gray", lw=1.2)
         numbers += [pd.DataFrame({"curve": "js_log", "gdot": g, "T": T_log, "sigma": s_log}),
                     pd.DataFrame({"curve": "js_regularised", "gdot": g, "T": T, "sigma": s_full})]  # fmt: skip
-    ax.plot([], [], "--", color="red", label=f"Eq. interpolacion: C0 = {log['C0']:.3g}, C = {log['C']:.3g}, "
+    ax.plot([], [], "--", color="red", label=f"Johnson-Samwer, log form: C0 = {log['C0']:.3g}, C = {log['C']:.3g}, "
             f"C' = {log['C_prime']:.3g}")  # fmt: skip
-    ax.plot([], [], "-", color="gray", label=f"Eq. interpolacion_full: C = {full['C']:.3g}, "
+    ax.plot([], [], "-", color="gray", label=f"Johnson-Samwer, regularised: C = {full['C']:.3g}, "
             rf"C' = {full['C_prime']:.3g}, $\kappa$ = {full['kappa']:.3g}")  # fmt: skip
     ax.set_xlabel("$T$")
     ax.set_ylabel(r"$\sigma$")

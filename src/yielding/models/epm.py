@@ -1,4 +1,4 @@
-"""The strain-rate-controlled 2D elasto-plastic model with Arrhenius activation (SPEC 1b).
+"""The strain-rate-controlled 2D elasto-plastic model with Arrhenius activation.
 
     dsigma_i/dt = mu gdot + sum_j G_ij n_j sigma_j / tau,    G_0 = -kappa,  g0 = -G_ii
 

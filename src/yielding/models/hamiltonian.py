@@ -1,4 +1,4 @@
-"""The stress-controlled 2D Hamiltonian model with disordered potentials (SPEC 1a).
+"""The stress-controlled 2D Hamiltonian model with disordered potentials.
 
     de_i/dt = -V_i'(e_i) + sum_j G_ij e_j + sigma + sqrt(T) xi_i,    <xi xi'> = 2 delta delta
     gdot    = mean_i(-V_i'(e_i)) + sigma                              (time-averaged)
@@ -15,7 +15,7 @@ interval [e_l, e_r), with ``e0 = (e_l + e_r)/2`` and ``Delta = e_r - e_l``:
     cuspy    f = A (e0 - e)
     smooth   f = A (Delta / 2 pi) sin(2 pi (e0 - e) / Delta)
 
-with the amplitude ``A`` (1 in SPEC 1a; exposed because the paper's sigma_c cannot come
+with the amplitude ``A`` (1 by default; exposed because the paper's sigma_c cannot come
 from the literal smooth form, whose sigma_c is at most A max(Delta)/(2 pi) = A/pi).
 
 A step is: forward FFT of e, multiply by ``G_q / N``, inverse FFT (FFTW plans made once:

@@ -1,4 +1,4 @@
-"""Prandtl-Tomlinson particle with heavy-tailed mechanical noise and thermal noise (SPEC 1c).
+"""Prandtl-Tomlinson particle with heavy-tailed mechanical noise and thermal noise.
 
     dx/dt = -V'(x) + k0 (w - x) + sqrt(T) eta_0,    <eta_0(t) eta_0(t')> = 2 delta(t - t')
     dw    = b gdot dt + a (gdot dt)^H eta_H,          eta_H = S (1/(R^H + eps) - 1)
@@ -17,7 +17,7 @@ depend on dt.
 
 Potentials have period 1 (``c_omega`` makes the generic one zero-mean over a period):
 
-    cuspy   -V'(x) = floor(x) - x          (integer part, SPEC 1c)
+    cuspy   -V'(x) = floor(x) - x          (integer part: the paper's [x])
     smooth  -V'(x) = sin(2 pi x)
     omega   -V'(x) = [1 - cos(2 pi x)]^(omega/2) / c_omega - 1
                    = A_omega |sin(pi x)|^omega - 1,   A_omega = 2^(omega/2) / c_omega

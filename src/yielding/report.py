@@ -1,0 +1,113 @@
+"""Pages made from the schema and from a run's results, so that no number or default in the
+docs can disagree with the code or with the run: the config reference (``config/README.md``)
+and the results page (``docs/results.md``)."""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .analysis.summary import summary_markdown
+from .config import load_schema
+
+GROUPS = [("accuracy", "Accuracy (every model, key `accuracy`)"), ("pt_params", "Prandtl-Tomlinson (`model: pt`)"),
+          ("hamiltonian_params", "Hamiltonian (`model: hamiltonian`)"),
+          ("epm_params", "Elasto-plastic (`model: epm`)")]  # fmt: skip
+BENCHMARKS = {
+    "epm_instantaneous_size.parquet": ("Instantaneous EPM: sigma_c against L",
+                                       "python benchmarks/epm_instantaneous.py --study size"),
+    "epm_instantaneous_dt.parquet": ("Instantaneous EPM: the thermal branch against dt",
+                                     "python benchmarks/epm_instantaneous.py --study dt"),
+    "calibrate_errors.parquet": ("Error bars against the scatter of replicas", "python benchmarks/calibrate_errors.py"),
+}  # fmt: skip
+
+
+def _text(sub: dict, defs: dict | None = None) -> str:
+    """A key's description, or that of the definition it refers to."""
+    if "description" not in sub and defs and "$ref" in str(sub):
+        ref = sub.get("$ref") or sub.get("additionalProperties", {}).get("$ref", "")
+        sub = defs.get(ref.rsplit("/", 1)[-1], {})
+    return " ".join(str(sub.get("description", "")).split()).replace("|", "\\|")
+
+
+def _default(key: str, sub: dict, required) -> str:
+    if "default" in sub:
+        return f"`{sub['default']}`"
+    return "(required)" if key in required else ""
+
+
+def _table(properties: dict, required=(), defs: dict | None = None) -> list[str]:
+    rows = ["| key | default | meaning |", "|---|---|---|"]
+    return rows + [f"| `{k}` | {_default(k, sub, required)} | {_text(sub, defs)} |" for k, sub in properties.items()]
+
+
+def config_reference() -> str:
+    """The config keys, each with its default and meaning, from ``config.schema.yaml``."""
+    schema = load_schema()
+    defs = schema["$defs"]
+    scene = defs["scene"]["properties"]
+    out = ["# Config reference", "",
+           "Made from `src/yielding/config.schema.yaml` by `yielding config-reference` (a test keeps this file",
+           "current). A config is checked against the schema before any job, defaults filled in; "
+           "`yielding check-config FILE` does the same by hand.", "",
+           "## Top level", "", *_table(schema["properties"], schema["required"], defs), "",
+           "## A scene (`scenes.NAME`)", "", _text(defs["scene"]), "",
+           *_table(scene, defs["scene"].get("required", ()), defs), ""]  # fmt: skip
+    for group, title in GROUPS:
+        out += [f"## {title}", "", _text(defs[group]), "", *_table(defs[group]["properties"]), ""]
+    out += ["## Figures (`figures.figNN_LABEL`)", "", _text(defs["figure"]["properties"]["kind"]), ""]
+    for case in defs["figure"]["allOf"]:
+        kind = case["if"]["properties"]["kind"]["const"]
+        props = {k: v for k, v in case["then"]["properties"].items() if v}
+        out += [f"### `kind: {kind}`", "", *_table(props), ""]
+    return "\n".join(out)
+
+
+def _fmt(value, digits: int = 4) -> str:
+    if isinstance(value, float | np.floating):
+        return f"{value:.{digits}g}" if np.isfinite(value) else ""
+    return str(value)
+
+
+def _benchmark_sections(folder: Path) -> list[str]:
+    out = []
+    for name, (title, command) in BENCHMARKS.items():
+        path = folder / name
+        if path.exists():
+            table = pd.read_parquet(path).drop(columns=["arguments"], errors="ignore")
+            keep = [c for c in table.columns if not c.startswith(("yielding_", "python", "numpy", "numba", "host"))]
+            out += [f"## {title}", "", f"`{command}`, as recorded in `{path}`:", "",
+                    table[keep].to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
+    return out
+
+
+def results_page(results: Path) -> str:
+    """The results page of the run in ``results``: its summary (exponents against the theory and
+    the paper, master-curve and Johnson-Samwer constants), the T = 0 fits, the cost of its
+    points by model, and the benchmark tables it holds."""
+    results = Path(results)
+    summary = pd.read_parquet(results / "summary.parquet")
+    tables = {name: rows.drop(columns="table").dropna(axis=1, how="all") for name, rows in summary.groupby("table")}
+    tables.setdefault("constants", pd.DataFrame())
+    out = [
+        "# Results of the run",
+        "",
+        f"Made by `yielding report {results}` from the run's own files; every number below is that run's.",
+        "",
+    ]
+    fits = sorted((results / "fits").glob("*/T0.parquet"))
+    if fits:
+        t0 = pd.concat([pd.read_parquet(p) for p in fits], ignore_index=True)
+        cols = ["scene", "shape", "sigma_c", "sigma_c_err", "beta", "beta_boot_err", "chi2_dof", "n_points",
+                "gdot_min", "gdot_max", "range_rule"]  # fmt: skip
+        out += ["## T = 0 fits", "", t0[[c for c in cols if c in t0]].to_markdown(index=False, floatfmt=".4g"), ""]
+    out += [summary_markdown(tables).replace("# Summary:", "## Summary:", 1), ""]
+    points = sorted((results / "points").glob("*/*/*.parquet"))
+    if points:
+        rows = pd.concat([pd.read_parquet(p, columns=["model", "scene", "wall_s"]) for p in points])
+        cost = rows.groupby("model")["wall_s"].agg(points="size", wall_s="sum").reset_index()
+        cost["share"] = cost["wall_s"] / cost["wall_s"].sum()
+        out += ["## Where the simulation time went", "", "The points' own wall time (`wall_s`), by model:", "",
+                cost.to_markdown(index=False, floatfmt=".3g"), ""]  # fmt: skip
+    out += _benchmark_sections(results / "benchmarks")
+    return "\n".join(out)
