@@ -25,10 +25,13 @@ def test_fit_recovers_known_parameters(measured):
 
 
 def test_bootstrap_errors_cover_the_truth_at_the_stated_rate():
-    """68 % of the 1-standard-error intervals of sigma_c and beta hold the truth, over many data sets."""
+    """68 % of the 1-standard-error intervals of sigma_c and beta hold the truth, over 100 data
+    sets (the bootstrap redoes the choice of the fit range in each replica). The band is 3.5
+    binomial errors wide (a false failure in 4000); errors 1.5 times too small or too large
+    cover 49.5 % or 86.6 %, outside it."""
     rng = np.random.default_rng(2)
     hits = []
-    for seed in range(50):
+    for seed in range(100):
         fit = fit_t0(power_law_T0(rng, rel_err=0.01), n_boot=50, seed=seed)
         hits += [abs(fit[k] - TRUE[k]) <= fit[f"{k}_boot_err"] for k in ("sigma_c", "beta")]
     lo, hi = coverage_band(len(hits) // 2)  # sigma_c and beta of one data set are correlated

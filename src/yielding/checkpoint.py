@@ -12,11 +12,12 @@ that does not match (the point's parameters changed) is ignored, never resumed.
 import hashlib
 import json
 import logging
-import os
 import time
 from pathlib import Path
 
 import numpy as np
+
+from .io import atomic_write
 
 log = logging.getLogger(__name__)
 
@@ -68,13 +69,7 @@ class Checkpoint:
     def save(self, system, run: dict) -> None:
         """Write the system's state and the run's entries ``run`` atomically (temporary file, then rename)."""
         entries = system_state(system) | {RUN + k: v for k, v in run.items()} | {KEY: self.key}
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp.npz")
-        try:
-            np.savez(tmp, **entries)
-            os.replace(tmp, self.path)
-        finally:
-            tmp.unlink(missing_ok=True)
+        atomic_write(self.path, lambda tmp: np.savez(tmp, **entries), ".npz")
         self._last = time.monotonic()
         log.info("checkpoint: t=%.4g steps=%d -> %s", system.time, system.steps, self.path)
 

@@ -9,7 +9,6 @@ import argparse
 import hashlib
 import json
 import logging
-import os
 import re
 import sys
 from pathlib import Path
@@ -245,10 +244,7 @@ def cmd_summary(args) -> None:
     fits = read_parquets(args.fits) if args.fits else pd.DataFrame({"scene": [], "fit": []})
     tables = summary_table(fits, json.loads(args.theory))
     write_parquet(pd.concat(tables.values(), keys=tables.keys(), names=["table"]).reset_index(level=0), args.out)
-    text = summary_markdown(tables)
-    with open(args.markdown + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(args.markdown + ".tmp", args.markdown)
+    write_bytes(summary_markdown(tables).encode(), args.markdown)
 
 
 def cmd_figure(args) -> None:

@@ -26,9 +26,11 @@ def provenance() -> dict:
     }
 
 
-def _atomic(path, suffix: str, write) -> Path:
-    """``write(tmp)`` to a temporary file beside ``path``, then rename it to ``path``: a reader
-    sees the old file, the whole new one, or none."""
+def atomic_write(path, write, suffix: str = "") -> Path:
+    """``write(tmp)`` to a temporary file beside ``path`` (its name ending in ``suffix``, for
+    writers that choose the format by it), then rename it to ``path``: a reader sees the old
+    file, the whole new one, or none, and a failed write leaves no temporary file. The one
+    atomic writer of the package."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp{suffix}")
@@ -42,17 +44,17 @@ def _atomic(path, suffix: str, write) -> Path:
 
 def write_parquet(df: pd.DataFrame, path) -> Path:
     """Write ``df`` to ``path`` atomically."""
-    return _atomic(path, "", lambda tmp: df.to_parquet(tmp, index=False))
+    return atomic_write(path, lambda tmp: df.to_parquet(tmp, index=False))
 
 
 def save_state(state: dict, path) -> Path:
     """Write a model's physical state (arrays and scalars) to ``path`` (``.npz``), atomically."""
-    return _atomic(path, ".npz", lambda tmp: np.savez(tmp, **state))
+    return atomic_write(path, lambda tmp: np.savez(tmp, **state), ".npz")
 
 
 def write_bytes(data: bytes, path) -> Path:
     """Write ``data`` to ``path`` atomically."""
-    return _atomic(path, "", lambda tmp: tmp.write_bytes(data))
+    return atomic_write(path, lambda tmp: tmp.write_bytes(data))
 
 
 def load_state(path) -> dict:

@@ -7,7 +7,7 @@ import pandas as pd
 from scipy.stats import chi2 as chi2_law
 
 from ..errors import Refused
-from .least_squares import bootstrap, half_width, weighted_fit
+from .least_squares import grid_guess, half_width, weighted_fit
 
 MIN_POINTS = 4
 MIN_FLAT_POINTS = 3  # a plateau is a run of at least this many points
@@ -35,19 +35,18 @@ def sigma_T0(gdot, fit_T0) -> np.ndarray:
     return sigma_of_gdot(gdot, fit_T0["sigma_c"], fit_T0["beta"], np.log(fit_T0["A"]))
 
 
-def _initial_guess(sigma, gdot, w):
+def _initial_guess(sigma, gdot, err):
     """Best (sigma_c, beta, log A) over a grid of beta; for fixed beta, sigma = sigma_c + c gdot^(1/beta)
     is linear in (sigma_c, c)."""
-    best = None
-    for beta in np.linspace(1.0, 4.0, 61):
-        X = np.column_stack([np.ones_like(gdot), gdot ** (1.0 / beta)])
-        coef, *_ = np.linalg.lstsq(X * w[:, None], sigma * w, rcond=None)
-        chi2 = float(np.sum(((X @ coef - sigma) * w) ** 2))
-        if coef[1] > 0 and (best is None or chi2 < best[0]):
-            best = (chi2, coef[0], beta, -beta * np.log(coef[1]))
+
+    def design(beta):
+        return np.column_stack([np.ones_like(gdot), gdot ** (1.0 / beta)])
+
+    best = grid_guess(np.linspace(1.0, 4.0, 61), design, sigma, err)
     if best is None:
         raise Refused("T = 0 fit: sigma does not grow with gdot in the fit range")
-    return best[1:]
+    beta, (sigma_c, c) = best
+    return sigma_c, beta, -beta * np.log(c)
 
 
 def _data(rows: pd.DataFrame):
@@ -67,7 +66,7 @@ def _fit_power_law(rows: pd.DataFrame):
     # an imposed sigma must stay above sigma_c (gdot_of_sigma is 0 below); a measured one may not
     top = float(sigma.min()) if measured == "gdot" else np.inf
     bounds = ([-np.inf, 0.2, -np.inf], [top, 20.0, np.inf])
-    p0 = _initial_guess(sigma, gdot, 1.0 / err)
+    p0 = _initial_guess(sigma, gdot, err)
     p0 = (min(p0[0], float(sigma.min()) - 1e-9), *p0[1:])
     return weighted_fit(model, x, value, err, p0, bounds), model, x, err, bounds
 
@@ -133,6 +132,30 @@ def _choose_run(rows: pd.DataFrame, p_min: float):
     return (*best, f"largest p (no run from the lowest point reaches p >= {p_min:g})")
 
 
+def _range_bootstrap(candidates: pd.DataFrame, fitted, fit, p_min: float, n: int, rng) -> np.ndarray:
+    """(sigma_c, beta, ln A) of ``n`` replicas of the whole fit, the choice of its range
+    (:func:`_choose_run`) included, so that their spread holds the range's uncertainty too. A
+    replica redraws, within the error bars times the fit's Birge factor, the ``fitted`` points
+    about the fit (a parametric bootstrap) and the candidates past them about their measured
+    values (which the fit does not describe). A replica no run of which can be fitted leaves a
+    row of NaN."""
+    measured = candidates["observable"].iloc[0]
+    value, err = candidates[measured].to_numpy(float), candidates[f"{measured}_err"].to_numpy(float)
+    model, x = fitted
+    centre = value.copy()
+    centre[: len(x)] = model(x, *fit.params)  # the run is the first points of the candidates
+    out = np.full((n, 3), np.nan)
+    for i in range(n):
+        drawn = centre + fit.scale * err * rng.standard_normal(len(value))
+        if measured == "gdot":
+            drawn = np.abs(drawn)  # a redrawn strain rate stays a rate
+        try:
+            out[i] = _choose_run(candidates.assign(**{measured: drawn}), p_min)[0][0].params
+        except Refused:
+            continue
+    return out
+
+
 def fit_t0(
     table: pd.DataFrame,
     gdot_min: float = 0.0,
@@ -150,8 +173,9 @@ def fit_t0(
     the points fitted are the run :func:`_choose_run` picks among them. The measured variable
     (``sigma`` at imposed ``gdot``, or ``gdot`` at imposed ``sigma``) carries the error bars.
     ``*_err``: curvature errors for the stated error bars; ``*_boot_err``: half the central
-    68 % range of ``n_boot`` refits of data drawn from the fit with the error bars times the
-    Birge factor ``max(1, sqrt(chi2/dof))``.
+    68 % range of ``n_boot`` replicas of the whole fit, range choice included
+    (:func:`_range_bootstrap`), on data redrawn within the error bars times the Birge factor
+    ``max(1, sqrt(chi2/dof))``.
 
     ``shape``: ``auto`` takes the flat record (sigma_c, no beta) when all candidates are flat
     and the power law otherwise; ``flat`` takes sigma_c as the low-rate plateau
@@ -177,7 +201,7 @@ def fit_t0(
     if flat is not None:
         return _flat_record(flat, candidates, len(candidates), p_min, n_boot)
     (fit, model, x, err, bounds), rows, rule = _choose_run(candidates, p_min)
-    samples = bootstrap(model, x, err, fit, n_boot, np.random.default_rng(seed), bounds)
+    samples = _range_bootstrap(candidates, (model, x), fit, p_min, n_boot, np.random.default_rng(seed))
     samples[:, 2] = np.exp(samples[:, 2])
     boot_err = half_width(samples)
     A = float(np.exp(fit.params[2]))

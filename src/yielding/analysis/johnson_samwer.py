@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import Refused
-from .least_squares import weighted_fit
+from .least_squares import grid_guess, weighted_fit
 from .master_curve import fit_master_curve, master_y, sigma_T0
 
 
@@ -82,18 +82,16 @@ def fit_js_log(points: pd.DataFrame, sigma_c: float, psi: float, inv_alpha: floa
     def model(X, C0, log_C, log_cp):
         return js_log(X[0], X[1], sigma_c, C0, np.exp(log_C), np.exp(log_cp), psi, inv_alpha, beta)
 
-    best = None
-    for log_cp in np.linspace(-4.0, 10.0, 57):
+    def design(log_cp):  # sigma - sigma_c = c0 gdot^(1/beta) - c z: linear in (c0, c) at fixed C'
         with np.errstate(divide="ignore"):
             z = np.where(T > 0, T * np.clip(np.log(np.exp(log_cp) * T**psi / gdot), 0.0, None), 0.0) ** inv_alpha
-        X = np.column_stack([gdot ** (1.0 / beta), -z]) / err[:, None]
-        (c0, c), *_ = np.linalg.lstsq(X, (sigma - sigma_c) / err, rcond=None)
-        chi2 = float(np.sum((X @ [c0, c] - (sigma - sigma_c) / err) ** 2))
-        if c > 0 and (best is None or chi2 < best[0]):
-            best = (chi2, c0, -np.log(c) / inv_alpha, log_cp)
+        return np.column_stack([gdot ** (1.0 / beta), -z])
+
+    best = grid_guess(np.linspace(-4.0, 10.0, 57), design, sigma - sigma_c, err)
     if best is None:
         raise Refused("Johnson-Samwer fit: sigma does not fall with T at fixed gdot")
-    fit = weighted_fit(model, np.vstack([T, gdot]), sigma, err, best[1:])
+    log_cp, (c0, c) = best
+    fit = weighted_fit(model, np.vstack([T, gdot]), sigma, err, (c0, -np.log(c) / inv_alpha, log_cp))
     e = fit.errors * fit.scale
     C, C_prime = np.exp(fit.params[1:])
     return {

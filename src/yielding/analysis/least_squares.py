@@ -1,4 +1,4 @@
-"""Weighted nonlinear least squares on the stated error bars, and its parametric bootstrap."""
+"""Weighted nonlinear least squares on the stated error bars, and the spread of bootstrap replicas."""
 
 from dataclasses import dataclass
 
@@ -38,24 +38,23 @@ def weighted_fit(model, x, y, err, p0, bounds=(-np.inf, np.inf)) -> Fit:
     return Fit(popt, np.sqrt(np.diag(pcov)), pcov, chi2, dof, p_value)
 
 
-def bootstrap(model, x, err, fit: Fit, n: int, rng: np.random.Generator, bounds=(-np.inf, np.inf)) -> np.ndarray:
-    """Parameters refitted to ``n`` synthetic data sets ``model(x, *fit.params) + fit.scale * err * N(0, 1)``.
-
-    Returns an ``(n, k)`` array; a refit that fails to converge leaves a row of NaN.
-    """
-    truth = model(x, *fit.params)
-    out = np.full((n, len(fit.params)), np.nan)
-    for i in range(n):
-        y = truth + fit.scale * err * rng.standard_normal(len(truth))
-        try:
-            out[i] = weighted_fit(model, x, y, err, fit.params, bounds).params
-        except (RuntimeError, ValueError):
-            continue
-    return out
-
-
 def half_width(samples: np.ndarray) -> np.ndarray:
     """Half the central 68.27 % range of bootstrap samples, column by column: the standard error
     of a normal estimate, robust to the few replicas that run off to a bound."""
     lo, hi = np.nanpercentile(samples, ONE_SIGMA, axis=0)
     return (hi - lo) / 2.0
+
+
+def grid_guess(grid, design, y, err):
+    """A start for a nonlinear fit whose model is linear in its other parameters at each node of
+    ``grid``: ``y ~ design(node) @ coef`` by least squares weighted by ``1/err`` at each node,
+    kept where the last coefficient is positive. Returns ``(node, coef)`` of the least chi2, or
+    None where no node keeps it."""
+    best = None
+    for node in grid:
+        X = design(node)
+        coef, *_ = np.linalg.lstsq(X / err[:, None], y / err, rcond=None)
+        chi2 = float(np.sum(((X @ coef - y) / err) ** 2))
+        if coef[-1] > 0 and (best is None or chi2 < best[0]):
+            best = (chi2, node, coef)
+    return None if best is None else best[1:]

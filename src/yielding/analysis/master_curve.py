@@ -6,7 +6,7 @@ import pandas as pd
 
 from ..errors import Refused
 from .fits import sigma_T0
-from .least_squares import weighted_fit
+from .least_squares import grid_guess, weighted_fit
 
 BOUNDS = ([-15.0, -15.0, 0.05], [15.0, 15.0, 5.0])  # ln C, ln C', kappa
 
@@ -41,20 +41,15 @@ def master_points(table: pd.DataFrame, fit_T0, psi: float, inv_alpha: float, min
                          "x": gdot / T**psi, "y": (s0 - sigma) / tx, "y_err": err / tx})  # fmt: skip
 
 
-def _initial_guess(x, y, w, inv_alpha):
+def _initial_guess(x, y, err, inv_alpha):
     """Best (ln C, ln C', kappa) on a grid of (kappa, ln C'); for fixed ones y = c z^(1/alpha),
     z = ln(C'/x^kappa + 1), is linear in c = C^(-1/alpha)."""
-    best = None
-    for kappa in np.linspace(0.1, 2.0, 20):
-        for log_cp in np.linspace(-6.0, 8.0, 29):
-            z = np.log1p(np.exp(log_cp) * x**-kappa) ** inv_alpha
-            c = np.sum(w * y * z) / np.sum(w * z * z)
-            chi2 = np.sum(w * (y - c * z) ** 2)
-            if c > 0 and (best is None or chi2 < best[0]):
-                best = (chi2, -np.log(c) / inv_alpha, log_cp, kappa)
+    grid = [(kappa, log_cp) for kappa in np.linspace(0.1, 2.0, 20) for log_cp in np.linspace(-6.0, 8.0, 29)]
+    best = grid_guess(grid, lambda g: (np.log1p(np.exp(g[1]) * x ** -g[0]) ** inv_alpha)[:, None], y, err)
     if best is None:
         raise Refused("master-curve fit: y does not decrease from positive values as x grows")
-    return best[1:]
+    (kappa, log_cp), (c,) = best
+    return -np.log(c) / inv_alpha, log_cp, kappa
 
 
 def fit_master_curve(x, y, y_err, inv_alpha: float) -> dict:
@@ -68,7 +63,7 @@ def fit_master_curve(x, y, y_err, inv_alpha: float) -> dict:
     def model(x, log_C, log_cp, kappa):
         return master_y(x, np.exp(log_C), np.exp(log_cp), kappa, inv_alpha)
 
-    p0 = _initial_guess(x, y, y_err**-2.0, inv_alpha)
+    p0 = _initial_guess(x, y, y_err, inv_alpha)
     fit = weighted_fit(model, x, y, y_err, p0, BOUNDS)
     err = fit.errors * fit.scale
     C, C_prime = np.exp(fit.params[:2])

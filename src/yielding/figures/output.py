@@ -9,18 +9,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from ..io import write_parquet  # noqa: E402
+from ..io import atomic_write, write_parquet  # noqa: E402
 
 
 def save(fig, numbers: pd.DataFrame, pdf) -> None:
     """Write ``pdf``, the PNG beside it and the Parquet of the plotted ``numbers``."""
     pdf = Path(pdf)
-    pdf.parent.mkdir(parents=True, exist_ok=True)
     for suffix in (".pdf", ".png"):
-        final = pdf.with_suffix(suffix)
-        tmp = final.with_name(f".{final.stem}.tmp{suffix}")
-        fig.savefig(tmp, dpi=150)
-        tmp.replace(final)
+        atomic_write(pdf.with_suffix(suffix), lambda tmp: fig.savefig(tmp, dpi=150), suffix)
     plt.close(fig)
     write_parquet(numbers, pdf.with_suffix(".parquet"))
 
