@@ -23,6 +23,7 @@ class AR1:
     sample_steps = 1
     min_time = 0.0
     burn_in = 0.0
+    arrested = False
 
     def __init__(self, seed, mu=1.0, phi=0.9, noise=0.05, offset=2.0):
         self.rng = np.random.default_rng(seed)

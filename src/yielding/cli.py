@@ -169,13 +169,13 @@ TRAJECTORY_KEYS = {
 
 def cmd_trajectory(args) -> None:
     from .models import pt
-    from .noise import point_rng
+    from .noise import stream
 
     if args.model != "pt":
         raise cfg.ConfigError(f"model {args.model!r}: trajectories are recorded for pt only")
     values = parse_assignments(args.model, args.assignments, TRAJECTORY_KEYS)
     params, rest = _split(args.model, values, TRAJECTORY_KEYS)
-    rng = point_rng(rest["seed"], cfg.fmt(rest["T"]), cfg.fmt(rest["gdot"]))
+    rng = stream(rest["seed"], rest["T"], rest["gdot"])
     data = pt.trajectory(params, rest["gdot"], rest["strain"], rest["samples"], rng, T=rest["T"])
     df = pd.DataFrame(data).assign(gdot=rest["gdot"], T=rest["T"], seed=rest["seed"], scene=args.scene, **params)
     write_parquet(df.assign(**provenance()), args.out)

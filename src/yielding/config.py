@@ -16,6 +16,7 @@ import jsonschema
 import numpy as np
 import yaml
 
+from .keys import fmt
 from .models import MODELS
 
 SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
@@ -32,11 +33,6 @@ def load_schema() -> dict:
 def model_defaults(model: str) -> dict:
     """A model's parameters with the schema's defaults."""
     return {k: v["default"] for k, v in load_schema()["$defs"][f"{model}_params"]["properties"].items()}
-
-
-def fmt(x: float) -> str:
-    """The wildcard form of a number: ``%.6g`` (``0.3``, ``1e-05``), never a float repr."""
-    return f"{float(x):.6g}"
 
 
 def key_path(path) -> str:

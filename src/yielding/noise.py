@@ -11,11 +11,19 @@ import zlib
 
 import numpy as np
 
+from .keys import fmt
+
 
 def point_rng(seed: int, *keys: str) -> np.random.Generator:
     """The generator of one point: PCG64 seeded by SeedSequence(seed, spawn_key=crc32(keys))."""
     spawn_key = tuple(zlib.crc32(key.encode()) for key in keys)
     return np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=spawn_key)))
+
+
+def stream(seed: int, T: float, drive: float) -> np.random.Generator:
+    """The stream of the point (T, drive) of a scene seeded ``seed``: :func:`point_rng` keyed by
+    the formatted values (:func:`yielding.keys.fmt`), as every model's ``make_system`` takes it."""
+    return point_rng(seed, fmt(T), fmt(drive))
 
 
 def fill_eta_h(rng: np.random.Generator, out: np.ndarray, H: float, eps: float, work: np.ndarray) -> None:

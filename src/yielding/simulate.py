@@ -3,8 +3,8 @@
 import logging
 import time
 
-from .config import fmt
 from .io import provenance
+from .keys import fmt
 from .models import MODELS
 from .steady import Accuracy, run_to_steady_state
 
@@ -18,7 +18,7 @@ def simulate_point(
     given (and from ``checkpoint``, a :class:`yielding.checkpoint.Checkpoint`, if it holds this
     point); returns its result row and its final physical state.
 
-    The point's random stream is ``point_rng(seed, fmt(T), fmt(drive))``, so the same
+    The point's random stream is ``noise.stream(seed, T, drive)``, so the same
     arguments give the same result bit for bit, from the workflow or from the command line.
     """
     mod = MODELS[model]

@@ -208,11 +208,11 @@ def run_to_steady_state(
 ) -> SteadyState:
     """Run ``system`` until its steady-state mean meets ``acc`` or simulated time reaches ``acc.t_max``.
 
-    ``system`` has ``dt``, ``sample_steps``, ``steps``, ``time``, ``burn_in``, ``min_time`` and
-    ``advance(n)``, which returns the means of up to ``n`` consecutive samples (fewer only if
-    it sets its optional ``arrested``). The samples of the first ``burn_in`` (the model's
-    relaxation from its start, at most half of ``t_max``) are dropped before MSER looks for
-    what transient is left: MSER cannot see a slow relaxation smaller than the noise. Chunks
+    ``system`` is a :class:`yielding.models.contract.System`: ``advance(n)`` returns the means
+    of up to ``n`` consecutive samples (fewer only if it sets ``arrested``). The samples of the
+    first ``burn_in`` (the model's relaxation from its start, at most half of ``t_max``) are
+    dropped before MSER looks for what transient is left: MSER cannot see a slow relaxation
+    smaller than the noise. Chunks
     grow as a quarter of the run so far; a target first met after n samples must hold again
     after ``CONFIRM`` n. With a
     :class:`yielding.checkpoint.Checkpoint`, the run starts from it if it holds this point, and
@@ -235,7 +235,7 @@ def run_to_steady_state(
         samples = system.advance(chunk)
         series.extend(samples[max(0, min(chunk, burned - done)) :])
         done += chunk
-        if getattr(system, "arrested", False):
+        if system.arrested:
             log.info("t=%.4g steps=%d: the system stopped flowing -> stop (arrested)", system.time, system.steps)
             return SteadyState(
                 mean=0.0,

@@ -57,7 +57,7 @@ from numba import njit
 
 from ..errors import NonFiniteState
 from ..eshelby import EshelbyFFT, convolve, eshelby_kernel
-from ..noise import point_rng
+from ..noise import stream
 
 EVENTS = ("instantaneous", "finite")
 INTEGRATORS = ("auto", "fixed", "event")
@@ -655,8 +655,7 @@ class EPMSystem:
     All mutable state is in attributes (the checkpoint takes every array and scalar).
     """
 
-    drive = DRIVE
-    observable = OBSERVABLE
+    arrested = False  # it always flows (driven at a strain rate)
 
     def __init__(self, params: dict, T: float, gdot: float, rng: np.random.Generator, state=None):
         self.params = dict(params)
@@ -779,9 +778,7 @@ def real_space_sources(L: int) -> int:
 
 
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> EPMSystem:
-    from ..config import fmt
-
-    return EPMSystem(params, T, drive, point_rng(seed, fmt(T), fmt(drive)), state)
+    return EPMSystem(params, T, drive, stream(seed, T, drive), state)
 
 
 def check_params(params: dict) -> list[tuple[str, object, str]]:

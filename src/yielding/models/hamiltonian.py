@@ -43,7 +43,7 @@ from numba import njit
 from ..disorder import initial_intervals, width
 from ..errors import NonFiniteState
 from ..eshelby import EshelbyFFT, eshelby_kernel
-from ..noise import point_rng
+from ..noise import stream
 from ..trig import sin_2pi
 
 POTENTIALS = ("cuspy", "smooth")
@@ -141,9 +141,6 @@ def _fill_normals(rng, out, scale):
 
 class HamiltonianSystem:
     """An L x L lattice at fixed temperature ``T`` and stress ``sigma``."""
-
-    drive = DRIVE
-    observable = OBSERVABLE
 
     def __init__(self, params: dict, T: float, sigma: float, rng: np.random.Generator, key: int, state=None):
         self.params = dict(params)
@@ -264,9 +261,7 @@ class HamiltonianSystem:
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> HamiltonianSystem:
     """The system of one point; an independent start (no ``state``) first flows at
     ``flow_sigma`` for ``flow_time``."""
-    from ..config import fmt
-
-    rng = point_rng(seed, fmt(T), fmt(drive))
+    rng = stream(seed, T, drive)
     disorder = seed if params["disorder_seed"] < 0 else params["disorder_seed"]
     system = HamiltonianSystem(params, T, drive, rng, disorder_key(disorder), state)
     if state is None and params["flow_time"] > 0:

@@ -43,7 +43,7 @@ import numpy as np
 from numba import njit
 
 from ..errors import NonFiniteState
-from ..noise import fill_eta_h, point_rng
+from ..noise import fill_eta_h, stream
 
 POTENTIALS = ("cuspy", "smooth", "omega")
 CUSPY, SMOOTH, OMEGA = range(3)
@@ -175,8 +175,7 @@ MIN_PERIODS = 20.0  # a run keeps, after its transient, at least this many perio
 class PTSystem:
     """One particle at fixed temperature ``T`` and strain rate ``gdot``, starting at x = w = 0."""
 
-    drive = DRIVE
-    observable = OBSERVABLE
+    arrested = False  # it always flows (driven at a strain rate)
 
     def __init__(self, params: dict, T: float, gdot: float, rng: np.random.Generator):
         self.params = dict(params)
@@ -268,9 +267,7 @@ class PTSystem:
 
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> PTSystem:
     """The system of one point, with its own random stream; from x = w = 0 or ``state``."""
-    from ..config import fmt
-
-    system = PTSystem(params, T, drive, point_rng(seed, fmt(T), fmt(drive)))
+    system = PTSystem(params, T, drive, stream(seed, T, drive))
     if state is not None:
         system.set_state(state)
     return system
