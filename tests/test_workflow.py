@@ -239,3 +239,6 @@ def test_report_gathers_every_figure_with_its_caption(snakemake_exe, ci_run):
     for fig in CI_FIGURES:
         assert f"{fig}.png" in html, fig
     assert "Kind <tt" in html and "summary.md" in html and "collapse_quality" in html
+    # each figure's labels, read from the run when the report is made: what it measured
+    fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
+    assert f"pt_cuspy T = 0: sigma_c = {fit['sigma_c']:.4g}" in html and "collapse: S = " in html

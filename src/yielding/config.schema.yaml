@@ -379,7 +379,10 @@ $defs:
         type: array
         minItems: 1
         items: {type: string}
-      caption: {type: string}
+        description: the scenes the figure draws
+      caption: {type: string, description: the figure's title and the start of its report caption}
+      claim: {type: string, description: "what the paper claims for this figure (the report's label 'paper')"}
+      deviation: {type: string, description: "a known deviation from the paper (the report's label 'deviation')"}
     allOf:
       - if: {properties: {kind: {const: flow_collapse}}}
         then:
@@ -388,6 +391,8 @@ $defs:
           properties:
             kind: {}
             caption: {}
+            claim: {}
+            deviation: {}
             scenes: {maxItems: 1}
             psi: {type: number, exclusiveMinimum: 0, description: exponent of T in gdot / T^psi}
             inv_alpha: {type: number, exclusiveMinimum: 0, description: exponent of T in (sigma - sigma_c) / T^(1/alpha)}
@@ -426,6 +431,8 @@ $defs:
           properties:
             kind: {}
             caption: {}
+            claim: {}
+            deviation: {}
             scenes: {maxItems: 1}
             strain:
               type: number
@@ -443,6 +450,8 @@ $defs:
           properties:
             kind: {}
             caption: {}
+            claim: {}
+            deviation: {}
             scenes: {maxItems: 1}
             T_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300, description: highest temperature fitted}
             sigma_min: {type: number, default: -1.0e+300, description: smallest stress fitted}
@@ -479,6 +488,8 @@ $defs:
           properties:
             kind: {}
             caption: {}
+            claim: {}
+            deviation: {}
             scenes: {maxItems: 1}
             gdot:
               $ref: "#/$defs/grid"
@@ -489,4 +500,6 @@ $defs:
           properties:
             kind: {}
             caption: {}
+            claim: {}
+            deviation: {}
             scenes: {}

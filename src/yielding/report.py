@@ -55,7 +55,9 @@ def config_reference() -> str:
            *_table(scene, defs["scene"].get("required", ()), defs), ""]  # fmt: skip
     for group, title in GROUPS:
         out += [f"## {title}", "", _text(defs[group]), "", *_table(defs[group]["properties"]), ""]
-    out += ["## Figures (`figures.figNN_LABEL`)", "", _text(defs["figure"]["properties"]["kind"]), ""]
+    figure = defs["figure"]
+    out += ["## Figures (`figures.figNN_LABEL`)", "", *_table(figure["properties"], figure.get("required", ()), defs),
+            "", "The keys of each kind:", ""]  # fmt: skip
     for case in defs["figure"]["allOf"]:
         kind = case["if"]["properties"]["kind"]["const"]
         props = {k: v for k, v in case["then"]["properties"].items() if v}
@@ -111,3 +113,25 @@ def results_page(results: Path) -> str:
                 cost.to_markdown(index=False, floatfmt=".3g"), ""]  # fmt: skip
     out += _benchmark_sections(results / "benchmarks")
     return "\n".join(out)
+
+
+def measured(numbers, fits) -> str:
+    """What a figure measured, from its numbers (the S of each collapse panel) and its scenes'
+    fits (the T = 0 fit's sigma_c and beta, the free collapse fit's psi and 1/alpha)."""
+    parts = []
+    table = pd.read_parquet(numbers)
+    if {"S", "panel", "kind"} <= set(table.columns):  # the collapse panels of a flow_collapse figure
+        for (panel, kind), rows in table.dropna(subset=["S"]).groupby(["panel", "kind"]):
+            parts.append(f"({panel}) {kind}: S = {rows['S'].iloc[0]:.3g}")
+    for path in fits:
+        fit = pd.read_parquet(path).iloc[0]
+        if fit["fit"] == "T0":
+            beta = f"beta = {fit['beta']:.3g} +- {fit['beta_boot_err']:.2g}" if fit["shape"] != "flat" else "flat"
+            parts.append(
+                f"{fit['scene']} T = 0: sigma_c = {fit['sigma_c']:.4g} +- {fit['sigma_c_boot_err']:.2g}, {beta}"
+            )
+        elif fit["fit"] == "collapse":
+            psi = f"psi = {fit['psi']:.3g} +- {fit['psi_err']:.2g}"
+            inv_alpha = f"1/alpha = {fit['inv_alpha']:.3g} +- {fit['inv_alpha_err']:.2g}"
+            parts.append(f"{fit['scene']} free collapse: {psi}, {inv_alpha}, S_min = {fit['S_min']:.3g}")
+    return "; ".join(parts)

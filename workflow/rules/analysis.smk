@@ -37,8 +37,32 @@ def analysis_figure(kind, scene):
 
 
 def figure_settings(spec):
-    """A figure's own settings: its config entry but for kind, scenes and caption."""
-    return {k: v for k, v in spec.items() if k not in ("kind", "scenes", "caption")}
+    """A figure's own settings: its config entry but for kind, scenes and its texts."""
+    return {
+        k: v
+        for k, v in spec.items()
+        if k not in ("kind", "scenes", "caption", "claim", "deviation")
+    }
+
+
+def figure_labels(wildcards, input, output):
+    """The report's labels of a figure, read when the report is made: what the paper claims,
+    what the run measured (from the figure's numbers and its fits), any known deviation.
+    """
+    from yielding.report import measured
+
+    spec = figure_spec(wildcards.fig)
+    fits = [
+        f
+        for f in input
+        if f.startswith(f"{RESULTS}/fits/") and not f.endswith("_landscape.parquet")
+    ]
+    return {
+        "figure": wildcards.fig,
+        "paper": spec.get("claim", ""),
+        "measured": measured(output.numbers, fits),
+        "deviation": spec.get("deviation", ""),
+    }
 
 
 def collapse_sigma_c_input(wildcards):

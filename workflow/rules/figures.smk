@@ -13,6 +13,7 @@ rule figure:
             f"{RESULTS}/figures/{{fig}}.png",
             caption="../report/figure.rst",
             category="Figures",
+            labels=figure_labels,
         ),
         numbers=f"{RESULTS}/figures/{{fig}}.parquet",
     log:
