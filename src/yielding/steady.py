@@ -20,9 +20,8 @@ steps each). This module
    slips states a small error for a mean that has not seen one), first met after n samples
    and met again after ``CONFIRM`` n (stopping at the first check that meets the target
    would favour the runs whose error happens to look small), or until ``t_max`` (recorded in
-   ``stop_reason``). A system that
-   reports itself ``arrested`` (a finite athermal system that stopped flowing) ends the run
-   with mean 0 and error 0: a result, not a failure.
+   ``stop_reason``). A system that reports itself ``arrested`` (a finite athermal system
+   that stopped flowing) ends the run with mean 0 and error 0: a result, not a failure.
 """
 
 import logging
@@ -212,9 +211,8 @@ def run_to_steady_state(
     of up to ``n`` consecutive samples (fewer only if it sets ``arrested``). The samples of the
     first ``burn_in`` (the model's relaxation from its start, at most half of ``t_max``) are
     dropped before MSER looks for what transient is left: MSER cannot see a slow relaxation
-    smaller than the noise. Chunks
-    grow as a quarter of the run so far; a target first met after n samples must hold again
-    after ``CONFIRM`` n. With a
+    smaller than the noise. Chunks grow as a quarter of the run so far; a target first met
+    after n samples must hold again after ``CONFIRM`` n. With a
     :class:`yielding.checkpoint.Checkpoint`, the run starts from it if it holds this point, and
     writes it between chunks when due; chunk sizes depend only on the samples done, so a
     resumed run ends exactly as an uninterrupted one.
