@@ -28,6 +28,7 @@ import yaml
 from yielding.config import model_defaults
 from yielding.io import write_parquet
 from yielding.models import epm
+from yielding.models.epm import release
 from yielding.steady import Accuracy, run_to_steady_state
 
 DEFAULTS = model_defaults("epm")
@@ -82,7 +83,7 @@ def crossover_row(L: int) -> dict:
     fft = system.fft
 
     def update(k_real):
-        epm._propagate(system.s, system._src, system._idx, 1, 1.0, fft.real, k_real, fft.plans, fft.spectrum_reals,
+        release._propagate(system.s, system._src, system._idx, 1, 1.0, fft.real, k_real, fft.plans, fft.spectrum_reals,
                        fft.kernel_reals, system._field, system.sy, system.marks, 0.0, False)  # fmt: skip
 
     n = max(20, 2_000_000 // L**2)

@@ -9,6 +9,7 @@ from scipy import stats
 from conftest import model_defaults
 from yielding.eshelby import eshelby_kernel, self_term
 from yielding.models import epm
+from yielding.models.epm import activation, release
 from yielding.steady import Accuracy, run_to_steady_state
 
 
@@ -94,11 +95,11 @@ def waiting_steps(sampler, x, T, alpha, dt, n, x_cut, p_cut, seed=0):
     for r in range(n):
         if sampler == "fixed":
             k = 1
-            while not epm._activate(s, sy, active, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, marks):
+            while not activation._activate(s, sy, active, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, marks):
                 k += 1
         else:
-            k, kind = epm._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks)
-            assert kind == epm.THERMAL
+            k, kind = activation._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks)
+            assert kind == activation.THERMAL
         out[r] = k
     return out
 
@@ -129,15 +130,18 @@ def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha):
     stretch, its kind, and of which sites activate in it."""
     T, dt, v, n = 0.02, 0.1, 2e-3, 4000
     x = np.array([0.15, 0.2, 0.21, 0.3, 0.45])
-    x_cut = (epm.CUT * T) ** (1.0 / alpha)
-    p_cut = -math.expm1(-dt * math.exp(-epm.CUT))
+    x_cut = (activation.CUT * T) ** (1.0 / alpha)
+    p_cut = -math.expm1(-dt * math.exp(-activation.CUT))
     s, sy, marks = np.zeros(x.size), x.copy(), np.zeros(x.size, dtype=np.bool_)
     rng = np.random.default_rng(7)
     ends, marked = np.empty(n, dtype=np.int64), np.zeros(x.size)
     for r in range(n):
         marks[:] = False
-        k, kind = epm._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, 1000, marks)
-        assert kind == (epm.ATHERMAL if k == 75 else epm.THERMAL) and (kind == epm.ATHERMAL) != marks.any()
+        k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, 1000, marks)
+        assert (
+            kind == (activation.ATHERMAL if k == 75 else activation.THERMAL)
+            and (kind == activation.ATHERMAL) != marks.any()
+        )
         ends[r] = k
         marked += marks
     k = np.arange(1, 75)
@@ -161,8 +165,8 @@ def test_event_sampler_bins_bound_their_sites():
     rng = np.random.default_rng(3)
     s, sy = rng.uniform(0.0, 0.69, 4096), 1.0 + 0.1 * rng.standard_exponential(4096)  # all below threshold
     for T, alpha, shift in [(0.01, 2.0, 0.05), (0.003, 1.5, 0.0), (0.1, 2.0, 0.2)]:
-        x_cut, load = (epm.CUT * T) ** (1.0 / alpha), 0.3
-        bins, counts, edges = epm._near_bins(s, sy, load, T, alpha, x_cut, shift)
+        x_cut, load = (activation.CUT * T) ** (1.0 / alpha), 0.3
+        bins, counts, edges = activation._near_bins(s, sy, load, T, alpha, x_cut, shift)
         x = sy - (s + load)
         near = x - shift < x_cut
         assert np.array_equal(bins == edges.size, ~near)
@@ -269,7 +273,7 @@ def test_real_space_and_fft_updates_agree():
         s = s0.copy()
         system._src[:] = src
         fft = system.fft
-        total, used_fft, marked = epm._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
+        total, used_fft, marked = release._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
                                                  fft.spectrum_reals, fft.kernel_reals, system._field, sy, marks,
                                                  load, True)  # fmt: skip
         assert used_fft == (k_real == 0) and total == pytest.approx(math.fsum(s), abs=1e-12)

@@ -19,6 +19,7 @@ from yielding import errors
 from yielding.disorder import widths
 from yielding.models import epm, pt
 from yielding.models import hamiltonian as hm
+from yielding.models.epm import activation
 from yielding.noise import fill_eta_h
 from yielding.steady import Accuracy, run_to_steady_state
 
@@ -56,7 +57,7 @@ def test_arrhenius_probability_is_finite_bounded_and_monotone(alpha, dt):
     and non-increasing in x; a rate that underflows gives exactly 0, not NaN. The integrator's
     own thresholds (x_cut, p_cut) are finite, positive and computed without a NumPy warning."""
     xs = [0.0, 1e-300, 1e-12, 1e-6, 1e-3, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0, 1e3, 1e6]
-    p = np.array([[epm._p_activate(x, T, alpha, dt) for x in xs] for T in TEMPERATURES])
+    p = np.array([[activation._p_activate(x, T, alpha, dt) for x in xs] for T in TEMPERATURES])
     top = -math.expm1(-dt)
     assert np.all(np.isfinite(p))
     assert np.all((p >= 0.0) & (p <= top))
@@ -85,15 +86,15 @@ def test_event_sampler_bounds_the_site_nearest_its_threshold(alpha):
     the site was never a candidate, and every stretch ended athermally (fixed in
     ``_quiet_stretch``). The fraction of thermal endings must be the exact one."""
     T, dt, v, n = 10.0, 0.1, 0.1, 3000
-    x_cut = (epm.CUT * T) ** (1.0 / alpha)
+    x_cut = (activation.CUT * T) ** (1.0 / alpha)
     s, sy = np.zeros(1), np.array([np.nextafter(2 * v, 1.0)])
     marks = np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(4)
-    kinds = [epm._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks) for _ in range(n)]
-    assert {k for k, kind in kinds if kind == epm.ATHERMAL} == {3}
+    kinds = [activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks) for _ in range(n)]
+    assert {k for k, kind in kinds if kind == activation.ATHERMAL} == {3}
     p1, p2 = (-math.expm1(-dt * math.exp(-((sy[0] - k * v) ** alpha) / T)) for k in (1, 2))
     expected = 1.0 - (1.0 - p1) * (1.0 - p2)
-    thermal = sum(kind == epm.THERMAL for _, kind in kinds) / n
+    thermal = sum(kind == activation.THERMAL for _, kind in kinds) / n
     assert abs(thermal - expected) < 5 * math.sqrt(expected * (1 - expected) / n)
 
 
@@ -104,8 +105,8 @@ def test_event_sampler_at_the_lowest_temperature_waits_without_drawing():
     s, sy, marks = np.zeros(1), np.array([0.3]), np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(0)
     before = rng.bit_generator.state
-    k, kind = epm._quiet_stretch(s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks)
-    assert (k, kind) == (10**12, epm.QUIET) and not marks.any()
+    k, kind = activation._quiet_stretch(s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks)
+    assert (k, kind) == (10**12, activation.QUIET) and not marks.any()
     assert rng.bit_generator.state == before
 
 

@@ -1,0 +1,313 @@
+"""Activations of the elasto-plastic model: which inactive sites yield in a step (at their
+threshold, or thermally with rate ``exp(-(sigmaY - sigma)^alpha / T)``), and, event-driven, the
+first step of a quiet stretch in which one does (binned thinning of the sites' hazards, the far
+sites by geometric skips); the law of both is that of one step at a time (see the package's
+docstring)."""
+
+import math
+
+import numpy as np
+from numba import njit
+
+CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CUT: thinned
+QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch
+
+
+@njit(cache=True, inline="always")
+def _barrier(x, alpha):
+    """``x^alpha`` for x >= 0, by multiplication for the paper's alpha = 2 and 3/2 (pow is slow)."""
+    if alpha == 2.0:
+        return x * x
+    if alpha == 1.5:
+        return x * math.sqrt(x)
+    return x**alpha
+
+
+@njit(cache=True, inline="always")
+def _p_activate(x, T, alpha, dt):
+    """1 - exp(-dt exp(-x^alpha / T)): the activation probability in a step at distance x > 0."""
+    return -math.expm1(-dt * math.exp(-_barrier(x, alpha) / T))
+
+
+@njit(cache=True)
+def _activate(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, thermal, marks):
+    """Mark the inactive sites that activate in this step (``load`` includes its loading);
+    returns how many. At T = 0 (``thermal`` False) nothing is drawn and no exp evaluated."""
+    n = s.size
+    count = 0
+    if not thermal:  # branch-free: a mark is a crossing of an inactive site
+        for i in range(n):
+            mark = (sy[i] - (s[i] + load) <= 0.0) & (not active[i])
+            marks[i] = mark
+            count += np.int64(mark)
+        return count
+    for i in range(n):
+        marks[i] = False
+        if active[i]:
+            continue
+        x = sy[i] - (s[i] + load)
+        if x <= 0.0:
+            marks[i] = True
+            count += 1
+        elif thermal and x < x_cut and rng.random() < _p_activate(x, T, alpha, dt):
+            marks[i] = True
+            count += 1
+    if thermal and p_cut > 0.0:
+        j = rng.geometric(p_cut) - 1  # far sites: Bernoulli(p_cut) candidates, by geometric skips
+        while j < n:
+            x = sy[j] - (s[j] + load)
+            if not active[j] and not marks[j] and x >= x_cut:
+                if rng.random() * p_cut < _p_activate(x, T, alpha, dt):
+                    marks[j] = True
+                    count += 1
+            j += rng.geometric(p_cut)
+    return count
+
+
+@njit(cache=True)
+def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_cut, thermal, rate, src, idx):
+    """A step of finite events, in one pass: the inactive sites that activate (as
+    :func:`_activate` decides, the far sites' candidates met in the pass), each for a
+    Geometric(1 - e^-rate) number of steps, ``ceil(E / rate)`` with E ~ Exp(1), its last step
+    in ``off``; then every active site's plastic rate ``n_i sigma_i / tau`` (tau = 1) into
+    ``src``, the active sites into ``idx[:k]``. Returns ``(activations, k)``."""
+    n = s.size
+    far = thermal and p_cut > 0.0
+    j = rng.geometric(p_cut) - 1 if far else n  # the next far candidate (geometric skips)
+    count, k = 0, 0
+    for i in range(n):
+        a = active[i]
+        if not a:
+            x = sy[i] - (s[i] + load)
+            if x <= 0.0:
+                a = True
+            elif thermal:
+                if x < x_cut:
+                    a = rng.random() < _p_activate(x, T, alpha, dt)
+                elif i == j:
+                    a = rng.random() * p_cut < _p_activate(x, T, alpha, dt)
+            if a:
+                active[i] = True
+                off[i] = step + max(1, math.ceil(rng.standard_exponential() / rate)) - 1
+                count += 1
+        if i == j:
+            j += rng.geometric(p_cut)
+        src[i] = s[i] + load if a else 0.0
+        idx[k] = i  # a branch-free compaction of the active sites
+        k += np.int64(a)
+    return count, k
+
+
+@njit(cache=True, inline="always")
+def _hazard(x, T, alpha, dt):
+    """``dt exp(-x^alpha / T)``: minus the log of a site's probability not to activate in a
+    step, at distance x (clamped at 0, the athermal threshold)."""
+    return dt * math.exp(-_barrier(max(x, 0.0), alpha) / T)
+
+
+@njit(cache=True)
+def _bin_hazard(counts, edges, shift, T, alpha, dt):
+    """``sum_b n_b h(edge_b - shift)``: the bins' bound on the near sites' total hazard once
+    the load has grown by ``shift``."""
+    h = 0.0
+    for b in range(edges.size):
+        h += counts[b] * _hazard(edges[b] - shift, T, alpha, dt)
+    return h
+
+
+@njit(cache=True)
+def _min_distance(s, sy, load):
+    """``min_i sy_i - (s_i + load)``, in eight interleaved minima (no serial dependence: 4x faster)."""
+    m = s.size - s.size % 8
+    a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = np.inf
+    for i in range(0, m, 8):
+        a0, a1 = min(a0, sy[i] - (s[i] + load)), min(a1, sy[i + 1] - (s[i + 1] + load))
+        a2, a3 = min(a2, sy[i + 2] - (s[i + 2] + load)), min(a3, sy[i + 3] - (s[i + 3] + load))
+        a4, a5 = min(a4, sy[i + 4] - (s[i + 4] + load)), min(a5, sy[i + 5] - (s[i + 5] + load))
+        a6, a7 = min(a6, sy[i + 6] - (s[i + 6] + load)), min(a7, sy[i + 7] - (s[i + 7] + load))
+    x_min = min(min(min(a0, a1), min(a2, a3)), min(min(a4, a5), min(a6, a7)))
+    for i in range(m, s.size):
+        x_min = min(x_min, sy[i] - (s[i] + load))
+    return x_min
+
+
+@njit(cache=True)
+def _any_crossing(s, sy, load):
+    for i in range(s.size):
+        if sy[i] - (s[i] + load) <= 0.0:
+            return True
+    return False
+
+
+@njit(cache=True)
+def _first_crossing(s, sy, steps0, v, k_max):
+    """The first step after ``steps0`` at which a site reaches its threshold with the
+    fixed-step arithmetic (``sy_i - (s_i + (steps0 + k) v) <= 0``), or -1 past ``k_max``:
+    ``ceil(x_min / v)`` from one pass for ``x_min``, tested site by site only where
+    ``x_min / v`` lies within rounding of a whole step."""
+    load = steps0 * v
+    x_min = _min_distance(s, sy, load)
+    if not (v > 0.0 and x_min / v < k_max):
+        return -1
+    r = x_min / v
+    k = max(1, math.ceil(r))
+    margin = 1e-10 * (1.0 + abs(load) + abs(x_min)) / v  # in steps: far above any rounding
+    if r - math.floor(r) < margin or math.ceil(r) - r < margin:
+        while k > 1 and _any_crossing(s, sy, (steps0 + k - 1) * v):
+            k -= 1  # rounding: the crossing comes a step earlier
+        while not _any_crossing(s, sy, (steps0 + k) * v):
+            k += 1  # or later
+    return k if k <= k_max else -1
+
+
+@njit(cache=True)
+def _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon, marks):
+    """The far sites (``x - shift >= x_cut`` all stretch long, so every probability is below
+    ``p_cut``): their Bernoulli(p_cut) candidates form one stream, whose next step holding any
+    is geometric with ``P = 1 - (1 - p_cut)^n``; a candidate step's sites follow from a
+    truncated geometric law, each kept with probability ``p / p_cut``. Returns the first step
+    with an activation (marked), or -1 past ``horizon``."""
+    n = s.size
+    far_p = -math.expm1(n * math.log1p(-p_cut)) if p_cut > 0.0 else 0.0
+    if far_p <= 0.0:
+        return -1
+    load = steps0 * v
+    c = rng.geometric(far_p)
+    while c <= horizon:
+        first = -1
+        j = min(n - 1, int(math.log1p(-rng.random() * far_p) / math.log1p(-p_cut)))
+        while j < n:
+            x = sy[j] - (s[j] + load)
+            xc = sy[j] - (s[j] + (steps0 + c) * v)
+            if x - shift >= x_cut and rng.random() * p_cut < _p_activate(xc, T, alpha, dt):
+                marks[j] = True
+                first = c
+            j += rng.geometric(p_cut)
+        if first >= 0:
+            return first
+        c += rng.geometric(far_p)
+    return -1
+
+
+@njit(cache=True)
+def _mark_crossings(s, sy, bins, b, load, rng, T, alpha, dt, h_max, marks):
+    """One candidate step for the sites of bin ``b``, thinned under their bound ``h_max`` and
+    resolved in one pass: the first level is exponential truncated to ``[0, h_max)``; the site
+    where the running sum of the hazards first exceeds it activates, and the next level lies
+    an exponential above. No crossing (probability ``1 - (1 - e^-H) / (1 - e^-h_max)``, ``H``
+    their total) rejects the step; given one, the first level is exponential truncated to
+    ``[0, H)``, as it must be. Returns whether a site activated."""
+    level = -math.log1p(math.expm1(-h_max) * rng.random())
+    acc = 0.0
+    found = False
+    for i in range(s.size):
+        if bins[i] == b:
+            acc += _hazard(sy[i] - (s[i] + load), T, alpha, dt)
+            if acc > level:
+                marks[i] = True
+                found = True
+                level = acc + rng.standard_exponential()
+    return found
+
+
+@njit(cache=True)
+def _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizon, marks):
+    """The near sites' first step with an activation within ``horizon`` (marked), or -1.
+
+    Site i does not activate in step k with probability ``exp(-h_i(k))``, the hazard
+    ``h_i(k) = dt exp(-(sy_i - (s_i + (steps0 + k) v))^alpha / T)``, which grows with k. The
+    sites are in bins of distance (:func:`_near_bins`), and bin b's are bounded by ``B_b(k) =
+    n_b h(edge_b - k v)``. Steps are thinned window by window under the bins' total bound at
+    the window's end, each window the expected wait at its start, halved until it holds at
+    most two candidates on average. In a candidate step the bins fire by the same crossings
+    of levels, applied to their bounds, and a bin that fires is resolved site by site
+    (:func:`_mark_crossings`): each step has the exact law, and a step that holds no
+    activation costs the bins, not the sites."""
+    j0 = 0
+    h0 = _bin_hazard(counts, edges, 0.0, T, alpha, dt)
+    while j0 < horizon:
+        w = horizon - j0 if h0 * (horizon - j0) <= 1.0 else max(1, int(1.0 / h0))
+        while True:  # about one expected candidate under the bound, two at most
+            h_max = _bin_hazard(counts, edges, (j0 + w) * v, T, alpha, dt)
+            if w == 1 or w * h_max <= 2.0:
+                break
+            w //= 2
+        j1 = j0 + w
+        if h_max > 0.0:
+            c = j0 + math.floor(rng.standard_exponential() / h_max) + 1.0
+            while c <= j1:
+                k = int(c)
+                level = -math.log1p(math.expm1(-h_max) * rng.random())
+                acc = 0.0
+                found = False
+                for b in range(edges.size):
+                    h_b = counts[b] * _hazard(edges[b] - k * v, T, alpha, dt)
+                    acc += h_b
+                    if acc > level:
+                        found |= _mark_crossings(s, sy, bins, b, (steps0 + k) * v, rng, T, alpha, dt, h_b, marks)
+                        level = acc + rng.standard_exponential()
+                if found:
+                    return k
+                c += math.floor(rng.standard_exponential() / h_max) + 1.0
+        j0, h0 = j1, h_max
+    return -1
+
+
+@njit(cache=True)
+def _near_bins(s, sy, load, T, alpha, x_cut, shift):
+    """The sites within ``x_cut`` of their thresholds by the stretch's end, by bins of their
+    distance ``x = sy - (s + load)`` now: ``(bins, counts, edges)``, each site's bin (``nb``,
+    one past the last, for the far ones), the bins' sizes, and their lower edges (a hair
+    below, for rounding). Bins are ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top =
+    x_cut + shift``: a bin's bound is within about ``e^(1/2)`` of its sites' hazards."""
+    n = s.size
+    x_top = x_cut + shift
+    if x_top <= 0.0:  # no site is near
+        return np.zeros(n, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0)
+    nb = min(4096, max(1, math.ceil(x_top * 2.0 * alpha * x_top ** (alpha - 1.0) / T)))
+    inv_width = nb / x_top
+    bins = np.empty(n, dtype=np.int64)
+    for i in range(n):  # branch-free
+        x = sy[i] - (s[i] + load)
+        b = np.int64(min(nb - 1.0, max(x, 0.0) * inv_width))
+        bins[i] = nb if x - shift >= x_cut else b  # the far sites are :func:`_far_first`'s
+    counts = np.zeros((4, nb + 1), dtype=np.int64)  # four histograms: no store waits on the last
+    for i in range(n):
+        counts[i & 3, bins[i]] += 1
+    edges = np.arange(nb) / inv_width - 1e-12 * (1.0 + abs(load))
+    return bins, counts.sum(axis=0)[:nb], edges
+
+
+@njit(cache=True)
+def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k_max, marks):
+    """The steps until the next activation, from step ``steps0`` with no site marked (one at its
+    threshold ends the stretch athermally at its first step).
+
+    Returns ``(k, kind)``: the first ``k - 1`` steps are quiet (no site activates) and
+    step ``k`` is ``THERMAL`` (its activations already in ``marks``), ``ATHERMAL`` (a site
+    reaches its threshold: the caller runs that step in full), or ``QUIET`` with ``k = k_max``
+    (nothing happens within the cap). Same law as stepping one step at a time; at T = 0 the
+    same steps, found with the fixed-step integrator's own arithmetic (``load = steps v``).
+    Thermally, the sites near their thresholds by the stretch's end (within ``x_cut``) go
+    through :func:`_near_first`, the others through :func:`_far_first`; the earlier wins.
+    """
+    k_a = _first_crossing(s, sy, steps0, v, k_max)
+    horizon = k_max if k_a < 0 else k_a - 1
+    if thermal and horizon >= 1:
+        n = s.size
+        load = steps0 * v
+        shift = horizon * v * (1.0 + 1e-12)  # x_i(k) >= x_i - shift for k <= horizon, a hair more for rounding
+        c_far = _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon, marks)
+        bins, counts, edges = _near_bins(s, sy, load, T, alpha, x_cut, shift)
+        c_near = _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizon if c_far < 0 else c_far,
+                             marks)  # fmt: skip
+        if 0 <= c_near < c_far:  # the far activation comes later: it is not this stretch's
+            for i in range(n):
+                if marks[i] and sy[i] - (s[i] + load) - shift >= x_cut:
+                    marks[i] = False
+        first = c_near if c_far < 0 or 0 <= c_near < c_far else c_far
+        if first >= 0:
+            return first, THERMAL
+    if k_a > 0:
+        return k_a, ATHERMAL
+    return k_max, QUIET

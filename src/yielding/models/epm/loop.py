@@ -1,0 +1,179 @@
+"""The compiled loop of the elasto-plastic model: fixed steps and, event-driven, quiet stretches,
+with the mean stress recorded sample by sample."""
+
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from .activation import QUIET, THERMAL, _activate, _finite_sources, _quiet_stretch
+from .release import _propagate, _renew, _sources
+
+RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
+RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
+
+
+@njit(cache=True)
+def _record_quiet(sum_s, n, steps0, k, v, acc, fill, sample_steps, out):
+    """Record the mean stress of ``k`` quiet steps after ``steps0`` (its time average over each
+    step, ``sum_s / n + (step - 1/2) v``), as a fixed step does (same sums, same order);
+    completed samples go to ``out``. Returns ``(acc, fill, samples written)``."""
+    written = 0
+    for j in range(1, k + 1):
+        acc += sum_s / n + (steps0 + j - 0.5) * v
+        fill += 1
+        if fill >= sample_steps:
+            out[written] = acc / fill
+            written += 1
+            acc, fill = 0.0, 0
+    return acc, fill, written
+
+
+class _Model(NamedTuple):
+    """The constants of a system, as its compiled loop reads them."""
+
+    T: float
+    alpha: float
+    dt: float
+    x_cut: float
+    p_cut: float
+    thermal: bool
+    finite: bool
+    event_driven: bool
+    strain: float
+    y_min: float
+    y_scale: float
+    off_rate: float
+    v: float
+    k_real: int
+    sample_steps: int
+
+
+class _Arrays(NamedTuple):
+    """The arrays of a system (its state, its scratch, its propagator), as its compiled loop
+    reads them."""
+
+    s: np.ndarray
+    sy: np.ndarray
+    active: np.ndarray
+    off: np.ndarray
+    marks: np.ndarray
+    idx: np.ndarray
+    src: np.ndarray
+    field: np.ndarray
+    greal: np.ndarray
+    plans: np.ndarray
+    spectrum: np.ndarray
+    kernel: np.ndarray
+
+
+@njit(cache=True)
+def _plastic(m, a, rng, step, sum_s, ffts, k_finite):
+    """The plastic part of step ``step``, whose activations are in ``marks`` (finite events:
+    whose ``k_finite`` sources :func:`_finite_sources` has set).
+    Returns ``(sources, sum_s, ffts, ready)``; for instantaneous events the sources are the
+    activations. At T = 0 with instantaneous events ``marks`` then hold the next step's
+    activations, ``ready`` of them (found in the update's pass, as :func:`_activate` would:
+    the full step that follows skips it); otherwise ``ready`` is -1."""
+    load = step * m.v
+    k = k_finite if m.finite else _sources(a.s, load, a.marks, m.strain, a.src, a.idx)
+    ready = -1
+    if k:
+        scale = m.dt if m.finite else 1.0
+        mark = not (m.thermal or m.finite)  # the next step's activations, found in the update's pass
+        nxt = load + m.v
+        sum_s, fft, ready = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
+                                       a.field, a.sy, a.marks, nxt, mark)  # fmt: skip
+        ffts += fft
+        _renew(a.sy, a.active, a.off, a.src, a.idx, k, step, rng, m.finite, m.y_min, m.y_scale)
+        if not mark:
+            return k, sum_s, ffts, -1
+        for j in range(k):  # the sources have new thresholds
+            i = a.idx[j]
+            hit = a.sy[i] - (a.s[i] + nxt) <= 0.0
+            ready += np.int64(hit) - np.int64(a.marks[i])
+            a.marks[i] = hit
+    return k, sum_s, ffts, ready
+
+
+@njit(cache=True)
+def _settled(m, a, k):
+    """Whether a quiet stretch may follow a step with ``k`` sources. Always, event-driven at
+    T > 0, once the sources' marks are cleared: a stretch whose first step has a site at its
+    threshold ends there athermally, and it costs less than the full thermal step it saves.
+    Otherwise only after a step with no source (at T = 0 the full step is the cheaper check)."""
+    if m.event_driven and m.thermal:
+        for j in range(k):
+            a.marks[a.idx[j]] = False
+        return True
+    return k == 0
+
+
+@njit(cache=True)
+def _run(m, a, rng, counters, n_samples, out, max_steps):
+    """The compiled loop: steps (and, event-driven, quiet stretches) until ``n_samples``
+    samples are in ``out``, or with ``max_steps >= 0`` exactly that many full steps. ``counters`` are the
+    system's ``(steps, sum_s, events, ffts, acc, fill, quiet, run, streak)``; returns
+    ``(counters, samples written, activations in the last full step)``.
+
+    Event-driven, a quiet stretch replaces the fixed steps from a quiet state when the
+    quiet run expected there (``run``, a running mean of the steps from a quiet state to its
+    first activation, ``streak`` counting the current one) is at least ``RUN_MIN`` steps:
+    shorter ones cost more to find than to step through. The choice depends on the chain's
+    past only, and both give the next steps' law, so it leaves the chain's law unchanged.
+    """
+    steps, sum_s, events, ffts, acc, fill, quiet, run, streak = counters
+    n = a.s.size
+    done, full, n_new, ready = 0, 0, 0, -1  # ready: the next full step's activations, if already marked
+    while True:
+        if fill >= m.sample_steps and done < n_samples:  # >=: single steps may overfill a sample
+            out[done] = acc / fill
+            done += 1
+            acc, fill = 0.0, 0
+        if full == max_steps or (max_steps < 0 and done == n_samples):
+            break
+        was_quiet = quiet
+        if m.event_driven and quiet and run >= RUN_MIN and max_steps < 0:
+            cap = m.sample_steps * (n_samples - done) - fill
+            k, kind = _quiet_stretch(a.s, a.sy, steps, m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal,
+                                     cap, a.marks)  # fmt: skip
+            q = k if kind == QUIET else k - 1
+            acc, fill, written = _record_quiet(sum_s, n, steps, q, m.v, acc, fill, m.sample_steps, out[done:])
+            done += written
+            steps += q
+            streak += q
+            if kind == QUIET:
+                continue
+            if kind == THERMAL:
+                steps += 1
+                acc += sum_s / n + (steps - 0.5) * m.v
+                fill += 1
+                k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts, 0)
+                events += k  # instantaneous events: each marked site is a source
+                quiet = _settled(m, a, k)
+                streak += 1
+                run += (streak - run) * RUN_WEIGHT
+                streak = 0
+                continue
+        steps += 1  # a full fixed step: activations, the mean over the step, the plastic part
+        full += 1
+        k_finite = 0
+        if m.finite:
+            n_new, k_finite = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
+                                              m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.idx)  # fmt: skip
+        elif ready < 0:
+            n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
+                              m.thermal, a.marks)  # fmt: skip
+        else:  # found by the last update (T = 0, instantaneous events)
+            n_new = ready
+        acc += sum_s / n + (steps - 0.5) * m.v
+        fill += 1
+        k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts, k_finite)
+        events += n_new
+        quiet = _settled(m, a, k)
+        if was_quiet:
+            streak += 1
+            if n_new:
+                run += (streak - run) * RUN_WEIGHT
+                streak = 0
+    return (steps, sum_s, events, ffts, acc, fill, quiet, run, streak), done, n_new
