@@ -133,8 +133,8 @@ def test_langevin_amplitudes_are_finite_and_grow_as_sqrt_T():
         with strict():
             system = pt.PTSystem(pt_params(), T, 0.1, np.random.default_rng(1))
             out = system.run(4, 500)
-        assert system._p[4] == math.sqrt(2.0 * T * system.dt)
-        amps.append(system._p[4])
+        assert system._p.therm_amp == math.sqrt(2.0 * T * system.dt)
+        amps.append(system._p.therm_amp)
         assert all(np.all(np.isfinite(v)) for v in out.values())
         assert np.all((out["u"] >= 0.0) & (out["u"] < 1.0))
         lattice = hm.make_system(hm_params(), T, 0.8, seed=1)
@@ -488,7 +488,8 @@ def test_state_arrays_are_float64():
     and what its steps produce, is float64 (complex128 for spectra)."""
     system = pt.PTSystem(pt_params(), 0.01, 0.05, np.random.default_rng(0))
     out = system.run(2, 100)
-    assert system._state.dtype == system._p.dtype == np.float64 and system._period.dtype == np.int64
+    assert system._state.dtype == np.float64 and system._period.dtype == np.int64
+    assert all(type(c) is float for c in system._p)  # the step's constants: Python floats, float64 in Numba
     assert all(out[k].dtype == np.float64 for k in ("sigma", "spring", "u", "d"))
     lattice = hm.make_system(hm_params(), 0.01, 0.8, seed=1)
     lattice.advance(1)

@@ -38,6 +38,7 @@ spring extension d = w - x, so no precision is lost however far the particle tra
 
 import functools
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -111,6 +112,18 @@ def _force(u, potential, omega, a_omega):
     return a_omega * math.sin(math.pi * u) ** omega - 1.0
 
 
+class Step(NamedTuple):
+    """The constants of one step, as the compiled stepper reads them."""
+
+    dt: float
+    k0: float
+    drift: float  # b gdot dt, the driver's advance
+    mech_amp: float  # a (gdot dt)^H, the scale of its noise
+    therm_amp: float  # sqrt(2 T dt)
+    omega: float
+    a_omega: float  # A_omega of the generic potential
+
+
 @functools.cache
 def _kernel(potential: int):
     """The compiled stepper for one potential (a compile-time constant of the closure)."""
@@ -126,7 +139,7 @@ def _kernel(potential: int):
         that effect: it draws nothing for it and has no branch for it. Returns the index of
         the first block that ended with a non-finite state, or -1.
         """
-        dt, k0, drift, mech_amp, therm_amp, omega, a_omega = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
+        dt, k0, drift, mech_amp, therm_amp, omega, a_omega = p
         u = state[0]
         d = state[1]
         n = period[0]
@@ -185,17 +198,8 @@ class PTSystem:
         dt, k0, a, b, H = (float(params[k]) for k in ("dt", "k0", "a", "b", "H"))
         omega = float(params["omega"])
         self.dt = dt
-        self._p = np.array(
-            [
-                dt,
-                k0,
-                b * gdot * dt,
-                a * (gdot * dt) ** H,
-                math.sqrt(2.0 * self.T * dt),
-                omega,
-                omega_prefactor(omega),
-            ]
-        )
+        self._p = Step(dt, k0, b * gdot * dt, a * (gdot * dt) ** H, math.sqrt(2.0 * self.T * dt), omega,
+                       omega_prefactor(omega))  # fmt: skip
         self.H = H
         self.eps = float(params["eps"])
         self.thermal = self.T > 0.0
