@@ -57,7 +57,7 @@ from ...errors import NonFiniteState
 from ...eshelby import EshelbyFFT, eshelby_kernel
 from ...noise import stream
 from .activation import CUT
-from .loop import RUN_MIN, _Arrays, _Model, _run
+from .loop import RUN_MIN, Counters, _Arrays, _Model, _run
 
 EVENTS = ("instantaneous", "finite")
 INTEGRATORS = ("auto", "fixed", "event")
@@ -143,8 +143,8 @@ class EPMSystem:
         fft = self.fft
         arrays = _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._src, self._field,
                          fft.real, fft.plans, fft.spectrum_reals, fft.kernel_reals)  # fmt: skip
-        counters = (self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet, self._run,
-                    self._streak)  # fmt: skip
+        counters = Counters(self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet,
+                            self._run, self._streak)  # fmt: skip
         counters, done, n_new = _run(self._model, arrays, self.rng, counters, n_samples, out, max_steps)
         (self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet, self._run,
          self._streak) = counters  # fmt: skip

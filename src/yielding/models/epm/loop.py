@@ -49,6 +49,20 @@ class _Model(NamedTuple):
     sample_steps: int
 
 
+class Counters(NamedTuple):
+    """What the compiled loop carries from one call to the next (the system keeps them)."""
+
+    steps: int  # full steps taken (the loading is steps * v)
+    sum_s: float  # sum of the stresses without the loading
+    events: int  # activations so far
+    ffts: int  # steps whose update took an FFT pair
+    acc: float  # the sum of the mean stress over the steps of the sample being filled
+    fill: int  # steps in that sample
+    quiet: bool  # no site active after the last step: a quiet stretch may follow
+    run: float  # running mean of the quiet runs (steps from a quiet state to its first activation)
+    streak: int  # the current quiet run
+
+
 class _Arrays(NamedTuple):
     """The arrays of a system (its state, its scratch, its propagator), as its compiled loop
     reads them."""
@@ -112,9 +126,9 @@ def _settled(m, a, k):
 @njit(cache=True)
 def _run(m, a, rng, counters, n_samples, out, max_steps):
     """The compiled loop: steps (and, event-driven, quiet stretches) until ``n_samples``
-    samples are in ``out``, or with ``max_steps >= 0`` exactly that many full steps. ``counters`` are the
-    system's ``(steps, sum_s, events, ffts, acc, fill, quiet, run, streak)``; returns
-    ``(counters, samples written, activations in the last full step)``.
+    samples are in ``out``, or with ``max_steps >= 0`` exactly that many full steps, from the
+    system's :class:`Counters`; returns ``(Counters, samples written, activations in the last
+    full step)``.
 
     Event-driven, a quiet stretch replaces the fixed steps from a quiet state when the
     quiet run expected there (``run``, a running mean of the steps from a quiet state to its
@@ -176,4 +190,4 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
             if n_new:
                 run += (streak - run) * RUN_WEIGHT
                 streak = 0
-    return (steps, sum_s, events, ffts, acc, fill, quiet, run, streak), done, n_new
+    return Counters(steps, sum_s, events, ffts, acc, fill, quiet, run, streak), done, n_new
