@@ -378,9 +378,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sigma-max", type=float, default=float("inf"))
     p.add_argument(
         "--shape",
-        choices=["auto", "flat", "power_law"],
         default="auto",
-        help="auto: flat (sigma_c, no beta) when sigma does not rise with gdot; flat: the low-rate plateau",
+        help="auto (flat, sigma_c and no beta, when sigma does not rise with gdot; else the power law), "
+        "flat (the low-rate plateau) or power_law",
     )
     p.add_argument("--scene", default="")
     p.add_argument("--out", required=True)

@@ -4,7 +4,6 @@ and the results page (``docs/results.md``)."""
 
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from .analysis.summary import summary_markdown
@@ -63,12 +62,6 @@ def config_reference() -> str:
         props = {k: v for k, v in case["then"]["properties"].items() if v}
         out += [f"### `kind: {kind}`", "", *_table(props), ""]
     return "\n".join(out)
-
-
-def _fmt(value, digits: int = 4) -> str:
-    if isinstance(value, float | np.floating):
-        return f"{value:.{digits}g}" if np.isfinite(value) else ""
-    return str(value)
 
 
 def _benchmark_sections(folder: Path) -> list[str]:

@@ -200,7 +200,7 @@ def fit_t0(
     flat = _flat(candidates) if shape == "auto" else None
     if flat is not None:
         return _flat_record(flat, candidates, len(candidates), p_min, n_boot)
-    (fit, model, x, err, bounds), rows, rule = _choose_run(candidates, p_min)
+    (fit, model, x, _, _), rows, rule = _choose_run(candidates, p_min)
     samples = _range_bootstrap(candidates, (model, x), fit, p_min, n_boot, np.random.default_rng(seed))
     samples[:, 2] = np.exp(samples[:, 2])
     boot_err = half_width(samples)

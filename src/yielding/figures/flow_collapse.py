@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.collapse import collapse
-from ..analysis.collapse_fit import measure, overlap_minimum, select
+from ..analysis.collapse_fit import PENALTY, measure, overlap_minimum, select
 from ..analysis.fits import effective_beta, sigma_T0
 from ..errors import Refused
 from .output import save, temperature_colors
@@ -77,7 +77,7 @@ def collapse_S(table: pd.DataFrame, sigma_c: float, psi: float, inv_alpha: float
     except Refused:
         return float("nan")
     S, _ = measure(c, psi, inv_alpha, sigma_c, overlap_minimum(c))
-    return S if S < 1e12 else float("nan")
+    return S if S < PENALTY else float("nan")
 
 
 def _effective_beta_inset(ax, table, sigma_c, inv_alpha, dsigma, colors) -> pd.DataFrame:
