@@ -129,9 +129,24 @@ $defs:
       dt:
         type: number
         exclusiveMinimum: 0
-        maximum: 0.5
+        maximum: 10
         default: 0.01
-        description: Euler-Maruyama time step
+        description: time step, also the interval between the driver's noise jumps
+      dt_rate_exponent:
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.0
+        description: "the step at strain rate gdot is dt gdot^(-dt_rate_exponent) (integrator exact only); 1 - H keeps it a fixed fraction of the cuspy slip's delay"
+      integrator:
+        enum: [euler, exact]
+        default: euler
+        description: "euler: Euler-Maruyama; exact: exact Ornstein-Uhlenbeck steps inside each parabola (cuspy only)"
+      edge_dt:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.01
+        description: "integrator exact at T > 0: the Euler-Maruyama step within a few thermal lengths of a cusp"
 
   hamiltonian_params:
     description: 2D Hamiltonian model with disordered potentials (see the docs, Models)

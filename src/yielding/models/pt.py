@@ -45,6 +45,7 @@ from numba import njit
 
 from ..errors import NonFiniteState
 from ..noise import fill_eta_h, stream
+from . import ou_cell
 
 POTENTIALS = ("cuspy", "smooth", "omega")
 CUSPY, SMOOTH, OMEGA = range(3)
@@ -122,6 +123,8 @@ class Step(NamedTuple):
     therm_amp: float  # sqrt(2 T dt)
     omega: float
     a_omega: float  # A_omega of the generic potential
+    T: float
+    edge_dt: float  # the exact stepper's Euler step near a cell's edge
 
 
 @functools.cache
@@ -139,7 +142,15 @@ def _kernel(potential: int):
         that effect: it draws nothing for it and has no branch for it. Returns the index of
         the first block that ended with a non-finite state, or -1.
         """
-        dt, k0, drift, mech_amp, therm_amp, omega, a_omega = p
+        dt, k0, drift, mech_amp, therm_amp, omega, a_omega = (
+            p.dt,
+            p.k0,
+            p.drift,
+            p.mech_amp,
+            p.therm_amp,
+            p.omega,
+            p.a_omega,
+        )
         u = state[0]
         d = state[1]
         n = period[0]
@@ -182,7 +193,103 @@ def _kernel(potential: int):
     return run
 
 
+EDGE_SIGMAS = 8.0  # an exact thermal step keeps its mean path this many sqrt(2 T h) from the cell's edges
+
+
+@njit(cache=True)
+def _run_exact(state, period, rng, eta, p, steps_per_block, out_sigma, out_spring, out_u, out_n, out_d):
+    """The cuspy potential's exact stepper (:mod:`.ou_cell`), with :func:`_kernel`'s arguments.
+
+    Each step of length dt first adds the driver's jump ``mech_amp * eta[k]`` to w, then moves
+    w at speed ``v = b gdot`` while the particle follows exactly inside its parabola. At T = 0
+    a crossing of a cell's edge is located and the step goes on in the next cell. At T > 0 a
+    piece of the step is exact while its mean path stays :data:`EDGE_SIGMAS` times
+    ``sqrt(2 T h)`` inside the cell (the chance to cross unseen is then below 1e-14); nearer
+    an edge the particle takes Euler-Maruyama steps of ``edge_dt``. The block means are
+    time averages: exact integrals of the mean path plus the bridge's expected thermal part.
+    """
+    dt, k0, v, T, edge_dt = p.dt, p.k0, p.drift / p.dt, p.T, p.edge_dt
+    u = state[0]
+    d = state[1]
+    n = period[0]
+    k = 0
+    for blk in range(out_sigma.size):
+        acc_u = 0.0
+        acc_d = 0.0
+        for _ in range(steps_per_block):
+            if eta is not None:
+                d += p.mech_amp * eta[k]
+                k += 1
+            left = dt
+            while left > 0.0:
+                W0 = u + d
+                if rng is None:
+                    h, edge = ou_cell.first_exit(left, u, W0, k0, v)
+                    if edge == 0:
+                        h = left
+                    u1 = ou_cell.mean(h, u, W0, k0, v)
+                    int_u = ou_cell.mean_integral(h, u, W0, k0, v)
+                    if edge != 0:
+                        n += edge
+                        u1 = 0.0 if edge > 0 else 1.0 - 1e-16
+                        # d = W(h) - x_rel at the edge (1 or 0 in the old cell)
+                        d = W0 + v * h - (1.0 if edge > 0 else 0.0)
+                    else:
+                        d = W0 + v * h - u1
+                    acc_u += int_u
+                    acc_d += W0 * h + 0.5 * v * h * h - int_u
+                    u = u1
+                    left -= h
+                    continue
+                h = left
+                while h >= edge_dt:
+                    lo, hi = ou_cell.extremes(h, u, W0, k0, v)
+                    margin = EDGE_SIGMAS * math.sqrt(2.0 * T * h)
+                    if lo >= margin and hi + margin < 1.0:
+                        break
+                    h *= 0.25
+                if h >= edge_dt:
+                    z = ou_cell.thermal_std(h, k0, T) * rng.standard_normal()
+                    int_u = ou_cell.mean_integral(h, u, W0, k0, v) + z * ou_cell.bridge_weight(h, k0)
+                    u = ou_cell.mean(h, u, W0, k0, v) + z
+                    d = W0 + v * h - u
+                else:  # an Euler-Maruyama step at the edge, where crossings happen
+                    h = min(edge_dt, left)
+                    int_u = u * h
+                    dx = h * (k0 * d - u) + math.sqrt(2.0 * T * h) * rng.standard_normal()
+                    u += dx
+                    d += v * h - dx
+                    if u >= 1.0 or u < 0.0:
+                        shift = np.floor(u)
+                        u -= shift
+                        n += np.int64(shift)
+                        if u >= 1.0:
+                            u -= 1.0
+                            n += 1
+                acc_u += int_u
+                acc_d += W0 * h + 0.5 * v * h * h - int_u  # int of d = W - u, W = W0 + v s
+                left -= h
+        span = steps_per_block * dt
+        out_sigma[blk] = v + acc_u / span
+        out_spring[blk] = k0 * acc_d / span
+        out_u[blk] = u
+        out_n[blk] = n
+        out_d[blk] = d
+        if not (math.isfinite(u) and math.isfinite(d)):
+            return blk
+    state[0] = u
+    state[1] = d
+    period[0] = n
+    return -1
+
+
 MIN_PERIODS = 20.0  # a run keeps, after its transient, at least this many periods of strain
+
+
+def step_length(params: dict, gdot: float) -> float:
+    """``dt gdot^(-dt_rate_exponent)`` (``dt`` itself at gdot = 0 or exponent 0)."""
+    exponent = float(params["dt_rate_exponent"])
+    return float(params["dt"]) * (gdot**-exponent if exponent and gdot > 0 else 1.0)
 
 
 class PTSystem:
@@ -195,16 +302,18 @@ class PTSystem:
         self.T = float(T)
         self.gdot = float(gdot)
         self.rng = rng
-        dt, k0, a, b, H = (float(params[k]) for k in ("dt", "k0", "a", "b", "H"))
+        k0, a, b, H = (float(params[k]) for k in ("k0", "a", "b", "H"))
+        dt = step_length(params, gdot)
         omega = float(params["omega"])
         self.dt = dt
         self._p = Step(dt, k0, b * gdot * dt, a * (gdot * dt) ** H, math.sqrt(2.0 * self.T * dt), omega,
-                       omega_prefactor(omega))  # fmt: skip
+                       omega_prefactor(omega), self.T, float(params["edge_dt"]))  # fmt: skip
         self.H = H
         self.eps = float(params["eps"])
         self.thermal = self.T > 0.0
         self.mechanical = a > 0.0 and gdot > 0.0
-        self._kernel = _kernel(POTENTIALS.index(params["potential"]))
+        exact = params["integrator"] == "exact"
+        self._kernel = _run_exact if exact else _kernel(POTENTIALS.index(params["potential"]))
         self._state = np.zeros(2)  # u, d
         self._period = np.zeros(1, dtype=np.int64)  # n
         self.steps = 0
@@ -289,6 +398,16 @@ def check_params(params: dict) -> list[tuple[str, object, str]]:
                 f"must be < max(-V'') = {max_neg:.6g} for {params['potential']}, or no sigma_c > 0 exists",
             )
         )
+    if params["dt_rate_exponent"] and params["integrator"] != "exact":
+        problems.append(
+            ("dt_rate_exponent", params["dt_rate_exponent"], "needs integrator: exact (Euler's dt is bounded)")
+        )
+    if params["integrator"] == "exact":
+        if params["potential"] != "cuspy":
+            problems.append(("integrator", "exact", "is for the cuspy potential, whose force is linear in each cell"))
+        if not params["edge_dt"] <= params["dt"]:
+            problems.append(("edge_dt", params["edge_dt"], f"must be <= dt = {params['dt']:g}"))
+        return problems
     dt_max = 2.0 / (params["k0"] + max_abs)
     if not params["dt"] < dt_max:
         problems.append(
@@ -319,18 +438,22 @@ def trajectory(
 
 
 # Nanoseconds per step, rounded up from the slowest case (T > 0, a > 0) of each potential in
-# the README's speed table (`python benchmarks/bench_pt.py`).
+# the README's speed table (`python benchmarks/bench_pt.py`); the exact stepper's Euler steps
+# at a cusp cost about what the Euler code's do.
 NS_PER_STEP = {"cuspy": 15.0, "smooth": 35.0, "omega": 60.0}
+NS_PER_EXACT_STEP = 150.0
 STARTUP_SECONDS = 30.0  # a generous allowance for the interpreter, imports and a cold JIT compile
 
 
 def estimated_seconds(params: dict, accuracy: dict) -> float:
     """An upper bound on one point's wall time, for a scheduler's time limit.
 
-    A point stops at its accuracy target or at ``t_max``, so it takes at most
-    ``t_max / dt`` steps, each costing :data:`NS_PER_STEP` of its potential, plus
-    :data:`STARTUP_SECONDS`. The temperature and strain rate do not enter: they change
-    when the target is met, not the bound.
+    A point stops at its accuracy target or at ``t_max``, so it takes at most ``t_max / dt``
+    steps (``dt`` at gdot = 1, the shortest for the rates a scene runs), each costing
+    :data:`NS_PER_STEP` of its potential, plus :data:`STARTUP_SECONDS`; the exact stepper
+    takes at most ``t_max / min(dt, edge_dt)`` steps of :data:`NS_PER_EXACT_STEP`. The
+    temperature and strain rate do not enter: they change when the target is met, not the bound.
     """
-    steps = accuracy["t_max"] / params["dt"]
-    return STARTUP_SECONDS + steps * NS_PER_STEP[params["potential"]] * 1e-9
+    if params["integrator"] == "exact":
+        return STARTUP_SECONDS + accuracy["t_max"] / min(params["dt"], params["edge_dt"]) * NS_PER_EXACT_STEP * 1e-9
+    return STARTUP_SECONDS + accuracy["t_max"] / params["dt"] * NS_PER_STEP[params["potential"]] * 1e-9
