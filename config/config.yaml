@@ -63,10 +63,11 @@ scenes:
     theory: {psi: 1.0, inv_alpha: 0.6666666666666666, paper: {sigma_c: 0.8095}}
   pt_cuspy:  # Fig. 6: PT, cuspy potential, H = 2/3
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, integrator: exact, dt: 0.05,
+             dt_rate_exponent: 0.3333333333333333}
     temperatures: [0, 0.001, 0.003, 0.01, 0.03]
-    gdot: {logspace: [-3.5, -1, 6]}
-    accuracy: {rel_err: 0.003, t_max: 1.0e+7}
+    gdot: {logspace: [-4, -1, 7]}
+    accuracy: {rel_err: 0.003, t_max: 1.0e+10}
     fit_T0: {gdot_max: 0.11}
     seed: 6
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}

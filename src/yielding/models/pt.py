@@ -142,15 +142,8 @@ def _kernel(potential: int):
         that effect: it draws nothing for it and has no branch for it. Returns the index of
         the first block that ended with a non-finite state, or -1.
         """
-        dt, k0, drift, mech_amp, therm_amp, omega, a_omega = (
-            p.dt,
-            p.k0,
-            p.drift,
-            p.mech_amp,
-            p.therm_amp,
-            p.omega,
-            p.a_omega,
-        )
+        dt, k0, drift, mech_amp, therm_amp = p.dt, p.k0, p.drift, p.mech_amp, p.therm_amp
+        omega, a_omega = p.omega, p.a_omega
         u = state[0]
         d = state[1]
         n = period[0]
