@@ -65,7 +65,7 @@ scenes:
     model: pt
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, integrator: exact, dt: 0.05,
              dt_rate_exponent: 0.3333333333333333}
-    temperatures: [0, 0.001, 0.003, 0.01, 0.03]
+    temperatures: [0, 0.0001, 0.0003, 0.001, 0.003]
     gdot: {logspace: [-4, -1, 7]}
     accuracy: {rel_err: 0.003, t_max: 1.0e+10}
     fit_T0: {gdot_max: 0.11}
@@ -147,7 +147,7 @@ figures:
     inv_alpha: 0.5
     caption: "Fig. 6: PT, cuspy potential, H = 2/3; collapse with omega = 1: psi = 3/4, 1/alpha = 1/2"
     claim: "a very good collapse with psi = 3/4, 1/alpha = 1/2 (omega = 1, beta = 3/2)"
-    deviation: "the default rates lie in the crossover where the drive's drift competes with its noise: the T = 0 beta is below 3/2 and the temperatures do not collapse"
+    deviation: "sigma_c is 0.574 (the paper's a, b and dt are not given); at T = 0.003 the slowest points near the washboard's floor at 0.5"
   fig07_1pla2:
     kind: flow_collapse
     scenes: [pt_smooth]
@@ -201,6 +201,10 @@ figures:
     kind: collapse_quality
     scenes: [pt_cuspy]
     gdot_max: 0.11
+    # T = 0.003 is left out: its slow branch nears 0.5, the floor of the tilted washboard
+    # (mean force 1/2), 1.3 T^(1/2) below sigma_c, where the thermal branch leaves the scaling form
+    T_max: 0.0011
+    sigma_c: T0  # the paper's procedure: sigma_c (its 0.5862) from the T = 0 curve
     caption: "Free collapse fit, PT, cuspy potential: the measure over (psi, 1/alpha) and the collapse at the fit"
   fig15_collapse_pt_smooth:
     kind: collapse_quality

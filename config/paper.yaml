@@ -61,9 +61,10 @@ scenes:
     theory: {psi: 1.0, inv_alpha: 0.6666666666666666, paper: {sigma_c: 0.8095}}
   pt_cuspy:
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
-    temperatures: [0, 0.0001, 0.0003, 0.001, 0.003, 0.01, 0.03]
-    gdot: {logspace: [-5, 0, 16]}
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, integrator: exact, dt: 0.02,
+             dt_rate_exponent: 0.3333333333333333}
+    temperatures: [0, 0.00003, 0.0001, 0.0003, 0.001, 0.003]
+    gdot: {logspace: [-6, -1, 16]}
     accuracy: {rel_err: 0.001, t_max: 1.0e+10}
     fit_T0: {gdot_max: 0.11}
     seed: 6
@@ -119,7 +120,7 @@ figures:
   fig09_log23: {kind: master_curve, scenes: [pt_smooth, ham_smooth, epm_inst]}
   fig12_collapse_ham_cuspy: {kind: collapse_quality, scenes: [ham_cuspy], sigma_max: 0.66}
   fig13_collapse_ham_smooth: {kind: collapse_quality, scenes: [ham_smooth], sigma_max: 0.15}
-  fig14_collapse_pt_cuspy: {kind: collapse_quality, scenes: [pt_cuspy], gdot_max: 0.11}
+  fig14_collapse_pt_cuspy: {kind: collapse_quality, scenes: [pt_cuspy], gdot_max: 0.11, T_max: 0.0011, sigma_c: T0}
   fig15_collapse_pt_smooth: {kind: collapse_quality, scenes: [pt_smooth], gdot_max: 0.35, T_max: 0.03}
   fig16_collapse_pt_omega: {kind: collapse_quality, scenes: [pt_omega], gdot_max: 0.35, T_max: 0.03}
   fig17_collapse_epm_inst: {kind: collapse_quality, scenes: [epm_inst], sigma_c: T0}
