@@ -1,9 +1,11 @@
 """Physics of the Prandtl-Tomlinson kernel: Boltzmann statistics, the quasi-static limit,
 the force balance behind the stress estimator, and which effects draw random numbers."""
 
+import math
+
 import numpy as np
 import pytest
-from scipy import integrate, stats
+from scipy import integrate, special, stats
 
 from yielding.models import pt
 from yielding.noise import fill_eta_h
@@ -28,7 +30,7 @@ def boltzmann_chi2(x, params, w, T, edges):
     return chi2, int(keep.sum()) - 1
 
 
-@pytest.mark.parametrize("potential", ["cuspy", "smooth"])
+@pytest.mark.parametrize("potential", ["cuspy", "smooth", "omega"])
 def test_boltzmann_distribution_at_fixed_driver(pt_params, potential):
     """w fixed (a = 0, gdot = 0), T > 0: x samples exp(-U/T) with U = V(x) + k0 (w - x)^2 / 2.
 
@@ -125,3 +127,28 @@ def test_long_run_keeps_position_exact(pt_params):
     out = system.run(100, 1000)
     assert out["n"][-1] > 1_000_000
     assert np.all((out["u"] >= 0) & (out["u"] < 1))
+
+
+@pytest.mark.parametrize("omega", [1.0, 1.5, 2.0, 3.0])
+def test_generic_force_has_zero_mean_and_its_exponent(omega):
+    """The compiled force of ``potential: omega`` (what the kernel steps with) has zero mean
+    over a period, with c_omega from the SPEC's closed form (Gamma functions), not from the
+    code's prefactor; and near its yield point x = 0 it rises from -1 as |x|^omega."""
+    c_omega = 2 ** (omega / 2) * special.gamma(omega / 2 + 0.5) / (math.sqrt(math.pi) * special.gamma(omega / 2 + 1))
+    assert pt.omega_prefactor(omega) == pytest.approx(2 ** (omega / 2) / c_omega, rel=1e-12)
+    a_omega = pt.omega_prefactor(omega)
+
+    def force(u):
+        return pt._force(u, pt.OMEGA, omega, a_omega)
+
+    assert integrate.quad(force, 0.0, 1.0, limit=200)[0] == pytest.approx(0.0, abs=1e-10)
+    u = np.array([1e-4, 1e-3])
+    rise = np.array([force(v) for v in u]) + 1.0
+    assert np.log(rise[1] / rise[0]) / np.log(10.0) == pytest.approx(omega, rel=1e-5)
+    grid = np.linspace(0.0, 0.999, 1000)
+    np.testing.assert_allclose([force(v) for v in grid], pt.minus_dV(grid, "omega", omega), atol=1e-13)
+
+
+def test_smooth_force_is_the_sine():
+    grid = np.linspace(0.0, 1.0, 10001)[:-1]
+    np.testing.assert_allclose([pt._force(v, pt.SMOOTH, 0.0, 0.0) for v in grid], np.sin(2 * np.pi * grid), atol=1e-15)
