@@ -4,7 +4,8 @@ results: results
 scenes:
   pt_cuspy:
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, integrator: exact, dt: 0.05,
+             dt_rate_exponent: 0.3333333333333333}
     temperatures: [0, 0.003, 0.01]
     gdot: {logspace: [-2, -1, 4]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}

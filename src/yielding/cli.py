@@ -297,6 +297,14 @@ def cmd_check_config(args) -> None:
     print(f"{args.config}: valid; {len(config['scenes'])} scenes, {n} points, {len(config['figures'])} figures")
 
 
+class _WithModelParameters(argparse.RawDescriptionHelpFormatter):
+    """A subcommand's help with every model's parameters after it, built only when help is
+    asked for (it imports every model; a job imports only its own)."""
+
+    def format_help(self) -> str:
+        return super().format_help() + "\n" + _parameter_help() + "\n"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="yielding", description=__doc__, formatter_class=argparse.RawTextHelpFormatter
@@ -305,10 +313,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"yielding {__version__} (sources {SOURCE_DIGEST[:16]})")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    raw = argparse.RawDescriptionHelpFormatter
-    p = sub.add_parser(
-        "simulate", help="run one point to its steady state", epilog=_parameter_help(), formatter_class=raw
-    )
+    p = sub.add_parser("simulate", help="run one point to its steady state", formatter_class=_WithModelParameters)
     p.add_argument("model", help=f"one of {sorted(MODELS)}")
     p.add_argument("assignments", nargs="*", metavar="key=value")
     p.add_argument("--out", required=True, help="Parquet file of the result (written atomically)")
@@ -339,8 +344,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Run --replicas independent replicas of one point (seeds --first-seed, ...) and report the "
         "scatter ratio std(means) / median(stated errors), 1 for honest error bars, with its 95 %% interval, and "
         "the replicas' chi2/dof. Point arguments as for simulate.",
-        epilog=_parameter_help(),
-        formatter_class=raw,
+        formatter_class=_WithModelParameters,
     )
     p.add_argument("model")
     p.add_argument("assignments", nargs="*", metavar="key=value")
@@ -356,9 +360,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="wisdom file (written atomically)")
     p.set_defaults(func=cmd_fftw_wisdom)
 
-    p = sub.add_parser(
-        "trajectory", help="record x(t), w(t) of the pt model", epilog=_parameter_help(), formatter_class=raw
-    )
+    p = sub.add_parser("trajectory", help="record x(t), w(t) of the pt model", formatter_class=_WithModelParameters)
     p.add_argument("model")
     p.add_argument("assignments", nargs="*", metavar="key=value")
     p.add_argument("--out", required=True)

@@ -7,6 +7,26 @@ physical limits a schema cannot state), and ``estimated_seconds(params, accuracy
 on a point's wall time, for schedulers).
 """
 
-from . import epm, hamiltonian, pt
+import importlib
+from collections.abc import Mapping
 
-MODELS = {"pt": pt, "hamiltonian": hamiltonian, "epm": epm}
+
+class _Models(Mapping):
+    """Model name -> module, each imported when first asked for: a PT job never loads the
+    FFT libraries the lattice models need."""
+
+    NAMES = ("pt", "hamiltonian", "epm")
+
+    def __getitem__(self, name: str):
+        if name not in self.NAMES:
+            raise KeyError(name)
+        return importlib.import_module(f"{__name__}.{name}")
+
+    def __iter__(self):
+        return iter(self.NAMES)
+
+    def __len__(self) -> int:
+        return len(self.NAMES)
+
+
+MODELS = _Models()
