@@ -33,6 +33,13 @@ def test_the_results_page_carries_the_runs_numbers_and_the_site_builds(ci_run, t
     fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
     assert f"{fit['sigma_c']:.4g}" in page and f"{fit['beta']:.4g}" in page
     assert (ci_run / "summary.md").read_text().split("\n", 2)[2].strip()[:200] in page
+    # the share of the simulate jobs' time spent simulating, from the jobs' and the points' own records
+    job_s = sum(
+        float(p.read_text().splitlines()[1].split("\t")[0])
+        for p in (ci_run / "benchmarks" / "simulate").glob("**/*.tsv")
+    )
+    wall_s = sum(pd.read_parquet(p)["wall_s"].sum() for p in (ci_run / "points").glob("*/*/*.parquet"))
+    assert f"{wall_s / job_s:.0%} of that was simulation" in page
     docs = tmp_path / "docs"
     shutil.copytree(ROOT / "docs", docs, ignore=shutil.ignore_patterns("config.md", "results.md"))
     shutil.copy(ROOT / "config" / "README.md", docs / "config.md")

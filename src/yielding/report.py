@@ -104,6 +104,12 @@ def results_page(results: Path) -> str:
         cost["share"] = cost["wall_s"] / cost["wall_s"].sum()
         out += ["## Where the simulation time went", "", "The points' own wall time (`wall_s`), by model:", "",
                 cost.to_markdown(index=False, floatfmt=".3g"), ""]  # fmt: skip
+        jobs = sorted((results / "benchmarks" / "simulate").glob("**/*.tsv"))
+        if jobs:
+            job_s = sum(float(pd.read_csv(p, sep="\t")["s"].iloc[0]) for p in jobs)
+            out += [f"The simulate jobs ran {job_s:.0f} s in all (Snakemake's `benchmark` files); "
+                    f"{cost['wall_s'].sum() / job_s:.0%} of that was simulation, the rest process start, "
+                    "imports, compiled-code loads and FFT plans.", ""]  # fmt: skip
     out += _benchmark_sections(results / "benchmarks")
     return "\n".join(out)
 

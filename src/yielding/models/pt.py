@@ -186,7 +186,7 @@ def _kernel(potential: int):
     return run
 
 
-EDGE_SIGMAS = 8.0  # an exact thermal step keeps its mean path this many sqrt(2 T h) from the cell's edges
+EDGE_SIGMAS = 6.0  # an exact thermal piece keeps its mean path this many thermal lengths inside the cell
 
 
 @njit(cache=True)
@@ -196,12 +196,18 @@ def _run_exact(state, period, rng, eta, p, steps_per_block, out_sigma, out_sprin
     Each step of length dt first adds the driver's jump ``mech_amp * eta[k]`` to w, then moves
     w at speed ``v = b gdot`` while the particle follows exactly inside its parabola. At T = 0
     a crossing of a cell's edge is located and the step goes on in the next cell. At T > 0 a
-    piece of the step is exact while its mean path stays :data:`EDGE_SIGMAS` times
-    ``sqrt(2 T h)`` inside the cell (the chance to cross unseen is then below 1e-14); nearer
-    an edge the particle takes Euler-Maruyama steps of ``edge_dt``. The block means are
+    piece of length h is exact while its mean path stays :data:`EDGE_SIGMAS` thermal lengths
+    ``sqrt(2 T min(h, 1/kappa))`` inside the cell; nearer an edge the particle takes
+    Euler-Maruyama steps of ``edge_dt``. The chance to cross unseen is then about 2e-9 a
+    piece: a Brownian motion's 2 P(N > 6) for h <= 1/kappa, and less beyond, where the OU's
+    spread saturates at sqrt(T/kappa) and its supremum over the piece (mean below
+    3 sqrt(T/kappa) for kappa h up to 100) exceeds the margin 8.5 sqrt(T/kappa) with a chance
+    below e^-15 (Borell-TIS). The default's slowest thermal points take about 2e5 pieces a
+    period, so they miss about one slip in 2500 periods. The block means are
     time averages: exact integrals of the mean path plus the bridge's expected thermal part.
     """
     dt, k0, v, T, edge_dt = p.dt, p.k0, p.drift / p.dt, p.T, p.edge_dt
+    kappa = 1.0 + k0
     u = state[0]
     d = state[1]
     n = period[0]
@@ -234,10 +240,11 @@ def _run_exact(state, period, rng, eta, p, steps_per_block, out_sigma, out_sprin
                     u = u1
                     left -= h
                     continue
-                h = left
+                gap = min(u, 1.0 - u) / EDGE_SIGMAS  # first guess: the margin at the start
+                h = left if gap * gap >= 2.0 * T / kappa else min(left, gap * gap / (2.0 * T))
                 while h >= edge_dt:
                     lo, hi = ou_cell.extremes(h, u, W0, k0, v)
-                    margin = EDGE_SIGMAS * math.sqrt(2.0 * T * h)
+                    margin = EDGE_SIGMAS * math.sqrt(2.0 * T * min(h, 1.0 / kappa))
                     if lo >= margin and hi + margin < 1.0:
                         break
                     h *= 0.25
