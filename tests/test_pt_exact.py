@@ -1,6 +1,7 @@
 """The cuspy PT particle's exact stepper (``integrator: exact``) against independent references:
 an ODE solver for the mean path and its exits, fine-step Euler-Maruyama for one thermal step
-and for the rate of thermal hops over the cusps, and the Euler code's flow-curve point."""
+and for the rate of thermal hops over the cusps, and the Euler code's flow-curve point (the
+quasi-static limit is in test_pt_physics)."""
 
 import numpy as np
 import pytest
@@ -104,20 +105,6 @@ def test_thermal_hop_rate_matches_fine_euler(pt_params):
     n_euler = hops(base | {"dt": 2e-3}, T, w, t_total, 2)
     assert min(n_exact, n_euler) > 400
     assert abs(n_exact - n_euler) < 4 * np.sqrt(n_exact + n_euler)
-
-
-def test_quasistatic_limit_with_large_exact_steps(pt_params):
-    """T = 0, a = 0: sigma -> (2 + k0) / (2 (1 + k0)) as gdot -> 0, with steps of 5 time units
-    (Euler's stability limit is 1.33); the O(gdot) lag is removed by extrapolation."""
-    k0 = pt_params["k0"]
-    params = pt_params | {"a": 0.0, "dt": 5.0, "integrator": "exact"}
-    sig = {}
-    for gdot in (2e-4, 1e-4):
-        period = round(1.0 / (gdot * params["dt"]))
-        system = pt.PTSystem(params, 0.0, gdot, np.random.default_rng(0))
-        system.run(4, period)
-        sig[gdot] = system.run(5, period)["sigma"].mean()
-    assert abs(2 * sig[1e-4] - sig[2e-4] - (2 + k0) / (2 * (1 + k0))) < 1e-5
 
 
 def test_exact_force_balance_through_many_crossings(pt_params):

@@ -53,16 +53,18 @@ def test_boltzmann_distribution_at_fixed_driver(pt_params, potential):
     assert stats.chi2.sf(chi2_wrong, dof_wrong) < 1e-10
 
 
-def test_quasistatic_stick_slip_stress(pt_params):
+@pytest.mark.parametrize(("integrator", "dt", "tol"), [("euler", 0.01, 1e-4), ("exact", 5.0, 1e-5)])
+def test_quasistatic_stick_slip_stress(pt_params, integrator, dt, tol):
     """T = 0, a = 0, cuspy, gdot -> 0: sigma -> (2 + k0) / (2 (1 + k0)).
 
     In steady state sigma ramps linearly from 1/(1 + k0) to 1 between slips. At finite gdot
     the particle lags the quasi-static path by O(gdot) (a linear relaxation), so the two
     runs, averaged over whole periods after a warm-up, are extrapolated linearly to gdot = 0.
+    The exact stepper holds it with steps of 5 time units (Euler's stability limit is 1.33).
     """
     k0 = pt_params["k0"]
     exact = (2 + k0) / (2 * (1 + k0))
-    params = {**pt_params, "a": 0.0, "dt": 0.01}
+    params = {**pt_params, "a": 0.0, "dt": dt, "integrator": integrator}
     sig = {}
     for gdot in (2e-4, 1e-4):
         period = round(1.0 / (gdot * params["dt"]))
@@ -71,7 +73,7 @@ def test_quasistatic_stick_slip_stress(pt_params):
         sig[gdot] = system.run(5, period)["sigma"].mean()
     extrapolated = 2 * sig[1e-4] - sig[2e-4]
     assert abs(sig[1e-4] - exact) < 1e-3
-    assert abs(extrapolated - exact) < 1e-4
+    assert abs(extrapolated - exact) < tol
 
 
 def test_force_balance_identity_holds_step_by_step(pt_params):

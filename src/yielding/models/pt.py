@@ -113,6 +113,34 @@ def _force(u, potential, omega, a_omega):
     return a_omega * math.sin(math.pi * u) ** omega - 1.0
 
 
+@njit(cache=True, inline="always")
+def _into_cell(u, n):
+    """``(u, n)`` with u brought back into [0, 1) by whole periods added to n."""
+    shift = np.floor(u)
+    u -= shift
+    n += np.int64(shift)
+    if u >= 1.0:  # u was a tiny negative number and u - floor(u) rounded to 1
+        u -= 1.0
+        n += 1
+    return u, n
+
+
+@njit(cache=True, inline="always")
+def _block_end(blk, u, n, d, out_u, out_n, out_d):
+    """Record the state at the end of block ``blk``; False if it is not finite."""
+    out_u[blk] = u
+    out_n[blk] = n
+    out_d[blk] = d
+    return math.isfinite(u) and math.isfinite(d)
+
+
+@njit(cache=True, inline="always")
+def _save(state, period, u, n, d):
+    state[0] = u
+    state[1] = d
+    period[0] = n
+
+
 class Step(NamedTuple):
     """The constants of one step, as the compiled stepper reads them."""
 
@@ -165,22 +193,12 @@ def _kernel(potential: int):
                 d += dw - dx
                 u += dx
                 if u >= 1.0 or u < 0.0:
-                    shift = np.floor(u)
-                    u -= shift
-                    n += np.int64(shift)
-                    if u >= 1.0:  # u was a tiny negative number and u - floor(u) rounded to 1
-                        u -= 1.0
-                        n += 1
+                    u, n = _into_cell(u, n)
             out_sigma[blk] = drift / dt - acc_f / steps_per_block
             out_spring[blk] = k0 * acc_d / steps_per_block
-            out_u[blk] = u
-            out_n[blk] = n
-            out_d[blk] = d
-            if not (math.isfinite(u) and math.isfinite(d)):
+            if not _block_end(blk, u, n, d, out_u, out_n, out_d):
                 return blk
-        state[0] = u
-        state[1] = d
-        period[0] = n
+        _save(state, period, u, n, d)
         return -1
 
     return run
@@ -260,26 +278,16 @@ def _run_exact(state, period, rng, eta, p, steps_per_block, out_sigma, out_sprin
                     u += dx
                     d += v * h - dx
                     if u >= 1.0 or u < 0.0:
-                        shift = np.floor(u)
-                        u -= shift
-                        n += np.int64(shift)
-                        if u >= 1.0:
-                            u -= 1.0
-                            n += 1
+                        u, n = _into_cell(u, n)
                 acc_u += int_u
                 acc_d += W0 * h + 0.5 * v * h * h - int_u  # int of d = W - u, W = W0 + v s
                 left -= h
         span = steps_per_block * dt
         out_sigma[blk] = v + acc_u / span
         out_spring[blk] = k0 * acc_d / span
-        out_u[blk] = u
-        out_n[blk] = n
-        out_d[blk] = d
-        if not (math.isfinite(u) and math.isfinite(d)):
+        if not _block_end(blk, u, n, d, out_u, out_n, out_d):
             return blk
-    state[0] = u
-    state[1] = d
-    period[0] = n
+    _save(state, period, u, n, d)
     return -1
 
 
