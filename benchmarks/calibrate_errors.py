@@ -18,9 +18,10 @@ from yielding.cli import parse_point
 from yielding.io import write_parquet
 from yielding.models import MODELS
 
+PT = "potential=cuspy integrator=exact dt=0.05 dt_rate_exponent=0.3333333333333333 t_max=1e10"  # the default scene
 POINTS = {
-    "pt easy": "pt potential=cuspy T=0.01 gdot=0.01 rel_err=0.003",
-    "pt hard": "pt potential=cuspy T=0.001 gdot=0.0003162 rel_err=0.003",
+    "pt easy": f"pt {PT} T=0.001 gdot=0.001 rel_err=0.003",
+    "pt hard": f"pt {PT} T=0 gdot=0.0003162 rel_err=0.003",
     "epm easy": "epm L=16 T=0.01 gdot=0.01 rel_err=0.003",
     "epm hard": "epm L=64 T=0.01 gdot=0.001 rel_err=0.002",
     "hamiltonian easy (fixed disorder)": "hamiltonian potential=cuspy L=16 T=0.002 sigma=0.7 rel_err=0.02 "

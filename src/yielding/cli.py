@@ -342,7 +342,7 @@ def build_parser() -> argparse.ArgumentParser:
         "calibrate-errors",
         help="run R independent replicas of one point: their scatter against their stated errors",
         description="Run --replicas independent replicas of one point (seeds --first-seed, ...) and report the "
-        "scatter ratio std(means) / median(stated errors), 1 for honest error bars, with its 95 %% interval, and "
+        "scatter ratio std(means) / median(stated errors), 1 for honest error bars, with its 95 % interval, and "
         "the replicas' chi2/dof. Point arguments as for simulate.",
         formatter_class=_WithModelParameters,
     )
