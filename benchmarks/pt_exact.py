@@ -7,12 +7,13 @@ time any integrator needs for that error. The Euler code (dt = 0.01) is timed ov
 stretch of that point (ns per unit of simulated time, in the same run), and its CPU seconds
 for the whole point are that cost times t. At gdot = 1e-5 a full Euler run would take hours.
 
---study dt: sigma at T = 0 and one strain rate as the exact stepper's dt grows from the
-Euler code's 0.01 (the driver's noise jumps every dt, so dt is part of the model's
-discretisation, as in the Euler code), and with the default rule dt = 0.05 gdot^(-1/3).
+--study dt: sigma at T = 0 as the exact stepper's fixed dt grows (the driver's noise jumps
+every dt, so dt is part of the model's discretisation, as in the Euler code), and with the
+default rule dt = 0.05 gdot^(-1/3); --euler adds the Euler code and the exact stepper at its
+dt = 0.01, which must agree.
 
     python benchmarks/pt_exact.py [--study cost|dt] [--gdot 1e-3 1e-4 1e-5] [--T 0 0.01]
-        [--rel-err 2e-3] [--a 1]
+        [--rel-err 2e-3] [--a 1] [--dt 0.1 0.3 1 3] [--euler]
 """
 
 import argparse
@@ -64,7 +65,9 @@ def cost_study(args) -> pd.DataFrame:
 def dt_study(args) -> pd.DataFrame:
     rows = []
     for gdot in args.gdot:
-        rules = [EULER] + [EXACT | {"dt": dt, "dt_rate_exponent": 0.0} for dt in (0.01, 0.1, 1.0)] + [EXACT]
+        fixed = ([0.01] if args.euler else []) + args.dt
+        rules = ([EULER] if args.euler else []) + [EXACT | {"dt": dt, "dt_rate_exponent": 0.0} for dt in fixed]
+        rules.append(EXACT)
         for rule in rules:
             p = params(args.a, rule)
             res, cpu = run_point(p, 0.0, gdot, args.rel_err)
@@ -81,12 +84,14 @@ def main():
     ap.add_argument("--T", type=float, nargs="+", default=[0.0, 0.01])
     ap.add_argument("--rel-err", type=float, default=2e-3)
     ap.add_argument("--a", type=float, default=1.0)
+    ap.add_argument("--dt", type=float, nargs="+", default=[0.1, 0.3, 1.0, 3.0], help="--study dt: fixed steps")
+    ap.add_argument("--euler", action="store_true", help="--study dt: also Euler and the exact stepper at 0.01")
     args = ap.parse_args()
     if args.study == "cost":
         args.gdot = args.gdot or [1e-3, 1e-4, 1e-5]
         table = cost_study(args)
     else:
-        args.gdot = args.gdot or [1e-2, 1e-3]
+        args.gdot = args.gdot or [1e-3]
         table = dt_study(args)
     print(table.to_markdown(index=False, floatfmt=".4g"))
 
