@@ -207,25 +207,69 @@ def _kernel(potential: int):
 EDGE_SIGMAS = 6.0  # an exact thermal piece keeps its mean path this many thermal lengths inside the cell
 
 
+@njit(cache=True, inline="always")
+def _exact_piece(left, u, d, n, k0, v):
+    """At T = 0: follow the mean path for ``left`` or up to the first edge it meets, there
+    into the next cell. Returns ``(u, d, n, h, int_u)``: the state, the time taken, int u."""
+    W0 = u + d
+    h, edge = ou_cell.first_exit(left, u, W0, k0, v)
+    if edge == 0:
+        h = left
+    int_u = ou_cell.mean_integral(h, u, W0, k0, v)
+    if edge == 0:
+        u = ou_cell.mean(h, u, W0, k0, v)
+        return u, W0 + v * h - u, n, h, int_u
+    edge_u = 1.0 if edge > 0 else 0.0  # where x stands in the old cell; d = W(h) - that
+    return (0.0 if edge > 0 else 1.0 - 1e-16), W0 + v * h - edge_u, n + edge, h, int_u
+
+
+@njit(cache=True, inline="always")
+def _thermal_piece(left, u, d, n, k0, v, T, edge_dt, rng):
+    """At T > 0: the longest exact piece (at most ``left``) whose mean path keeps
+    :data:`EDGE_SIGMAS` thermal lengths inside the cell, or one Euler-Maruyama step of
+    ``edge_dt`` near an edge. Returns ``(u, d, n, h, int_u)`` (int u: its expectation given
+    the end point)."""
+    kappa = 1.0 + k0
+    W0 = u + d
+    gap = min(u, 1.0 - u) / EDGE_SIGMAS  # first guess: the margin at the start
+    h = left if gap * gap >= 2.0 * T / kappa else min(left, gap * gap / (2.0 * T))
+    while h >= edge_dt:
+        lo, hi = ou_cell.extremes(h, u, W0, k0, v)
+        margin = EDGE_SIGMAS * math.sqrt(2.0 * T * min(h, 1.0 / kappa))
+        if lo >= margin and hi + margin < 1.0:
+            z = ou_cell.thermal_std(h, k0, T) * rng.standard_normal()
+            int_u = ou_cell.mean_integral(h, u, W0, k0, v) + z * ou_cell.bridge_weight(h, k0)
+            u = ou_cell.mean(h, u, W0, k0, v) + z
+            return u, W0 + v * h - u, n, h, int_u
+        h *= 0.25
+    h = min(edge_dt, left)
+    int_u = u * h
+    dx = h * (k0 * d - u) + math.sqrt(2.0 * T * h) * rng.standard_normal()
+    u += dx
+    if u >= 1.0 or u < 0.0:
+        u, n = _into_cell(u, n)
+    return u, d + v * h - dx, n, h, int_u
+
+
 @njit(cache=True)
 def _run_exact(state, period, rng, eta, p, steps_per_block, out_sigma, out_spring, out_u, out_n, out_d):
     """The cuspy potential's exact stepper (:mod:`.ou_cell`), with :func:`_kernel`'s arguments.
 
     Each step of length dt first adds the driver's jump ``mech_amp * eta[k]`` to w, then moves
-    w at speed ``v = b gdot`` while the particle follows exactly inside its parabola. At T = 0
-    a crossing of a cell's edge is located and the step goes on in the next cell. At T > 0 a
-    piece of length h is exact while its mean path stays :data:`EDGE_SIGMAS` thermal lengths
-    ``sqrt(2 T min(h, 1/kappa))`` inside the cell; nearer an edge the particle takes
-    Euler-Maruyama steps of ``edge_dt``. The chance to cross unseen is then about 2e-9 a
-    piece: a Brownian motion's 2 P(N > 6) for h <= 1/kappa, and less beyond, where the OU's
-    spread saturates at sqrt(T/kappa) and its supremum over the piece (mean below
-    3 sqrt(T/kappa) for kappa h up to 100) exceeds the margin 8.5 sqrt(T/kappa) with a chance
-    below e^-15 (Borell-TIS). The default's slowest thermal points take about 2e5 pieces a
-    period, so they miss about one slip in 2500 periods. The block means are
-    time averages: exact integrals of the mean path plus the bridge's expected thermal part.
+    w at speed ``v = b gdot`` while the particle follows exactly inside its parabola, in
+    pieces. At T = 0 a crossing of a cell's edge is located and the step goes on in the next
+    cell (:func:`_exact_piece`). At T > 0 a piece of length h is exact while its mean path
+    stays :data:`EDGE_SIGMAS` thermal lengths ``sqrt(2 T min(h, 1/kappa))`` inside the cell;
+    nearer an edge the particle takes Euler-Maruyama steps of ``edge_dt``
+    (:func:`_thermal_piece`). The chance to cross unseen is then about 2e-9 a piece: a
+    Brownian motion's 2 P(N > 6) for h <= 1/kappa, and less beyond, where the OU's spread
+    saturates at sqrt(T/kappa) and its supremum over the piece (mean below 3 sqrt(T/kappa)
+    for kappa h up to 100) exceeds the margin 8.5 sqrt(T/kappa) with a chance below e^-15
+    (Borell-TIS). The default's slowest thermal points take about 2e5 pieces a period, so
+    they miss about one slip in 2500 periods. The block means are time averages: exact
+    integrals of the mean path plus the bridge's expected thermal part.
     """
     dt, k0, v, T, edge_dt = p.dt, p.k0, p.drift / p.dt, p.T, p.edge_dt
-    kappa = 1.0 + k0
     u = state[0]
     d = state[1]
     n = period[0]
@@ -241,44 +285,9 @@ def _run_exact(state, period, rng, eta, p, steps_per_block, out_sigma, out_sprin
             while left > 0.0:
                 W0 = u + d
                 if rng is None:
-                    h, edge = ou_cell.first_exit(left, u, W0, k0, v)
-                    if edge == 0:
-                        h = left
-                    u1 = ou_cell.mean(h, u, W0, k0, v)
-                    int_u = ou_cell.mean_integral(h, u, W0, k0, v)
-                    if edge != 0:
-                        n += edge
-                        u1 = 0.0 if edge > 0 else 1.0 - 1e-16
-                        # d = W(h) - x_rel at the edge (1 or 0 in the old cell)
-                        d = W0 + v * h - (1.0 if edge > 0 else 0.0)
-                    else:
-                        d = W0 + v * h - u1
-                    acc_u += int_u
-                    acc_d += W0 * h + 0.5 * v * h * h - int_u
-                    u = u1
-                    left -= h
-                    continue
-                gap = min(u, 1.0 - u) / EDGE_SIGMAS  # first guess: the margin at the start
-                h = left if gap * gap >= 2.0 * T / kappa else min(left, gap * gap / (2.0 * T))
-                while h >= edge_dt:
-                    lo, hi = ou_cell.extremes(h, u, W0, k0, v)
-                    margin = EDGE_SIGMAS * math.sqrt(2.0 * T * min(h, 1.0 / kappa))
-                    if lo >= margin and hi + margin < 1.0:
-                        break
-                    h *= 0.25
-                if h >= edge_dt:
-                    z = ou_cell.thermal_std(h, k0, T) * rng.standard_normal()
-                    int_u = ou_cell.mean_integral(h, u, W0, k0, v) + z * ou_cell.bridge_weight(h, k0)
-                    u = ou_cell.mean(h, u, W0, k0, v) + z
-                    d = W0 + v * h - u
-                else:  # an Euler-Maruyama step at the edge, where crossings happen
-                    h = min(edge_dt, left)
-                    int_u = u * h
-                    dx = h * (k0 * d - u) + math.sqrt(2.0 * T * h) * rng.standard_normal()
-                    u += dx
-                    d += v * h - dx
-                    if u >= 1.0 or u < 0.0:
-                        u, n = _into_cell(u, n)
+                    u, d, n, h, int_u = _exact_piece(left, u, d, n, k0, v)
+                else:
+                    u, d, n, h, int_u = _thermal_piece(left, u, d, n, k0, v, T, edge_dt, rng)
                 acc_u += int_u
                 acc_d += W0 * h + 0.5 * v * h * h - int_u  # int of d = W - u, W = W0 + v s
                 left -= h
