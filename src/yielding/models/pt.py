@@ -9,6 +9,10 @@ One Euler-Maruyama step of length dt:
     x <- x + dt [-V'(x) + k0 (w - x)] + sqrt(2 T dt) N(0, 1)
     w <- w + b gdot dt + a (gdot dt)^H eta_H
 
+The cuspy potential may instead be stepped exactly inside each parabola (``integrator:
+exact``, :func:`_run_exact` and :mod:`.ou_cell`), with a step that may grow with the rate as
+``dt gdot^(-dt_rate_exponent)``.
+
 The paper writes the mechanical noise as a rate, dw/dt = b gdot + a gdot^H eta_H; taken
 literally its effect over a given strain would depend on dt. Written as an increment over
 the strain gdot dt, n steps add up to a (n gdot dt)^H times a variable of the same law (a
