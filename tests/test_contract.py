@@ -35,3 +35,15 @@ def test_a_model_imports_nothing_of_the_config(model):
     code = f"import sys, yielding.models.{model}; print('yielding.config' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"
+
+
+def test_a_pt_job_loads_no_fft_library():
+    """The models are imported on first use: running the PT model's code path (the CLI, its
+    model and the steady-state module) leaves pyFFTW and scipy.fft unloaded."""
+    code = (
+        "import sys; from yielding.cli import build_parser; from yielding.models import MODELS; "
+        "from yielding.simulate import simulate_point; build_parser(); MODELS['pt'].make_system; "
+        "print(sorted(m for m in ('pyfftw', 'scipy.fft', 'yielding.eshelby') if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
