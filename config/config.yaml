@@ -147,7 +147,7 @@ figures:
     inv_alpha: 0.5
     caption: "Fig. 6: PT, cuspy potential, H = 2/3; collapse with omega = 1: psi = 3/4, 1/alpha = 1/2"
     claim: "a very good collapse with psi = 3/4, 1/alpha = 1/2 (omega = 1, beta = 3/2)"
-    deviation: "sigma_c is 0.574 (the paper's a, b and dt are not given); at T = 0.003 the slowest points near the washboard's floor at 0.5"
+    deviation: "sigma_c is 0.574 (the paper's a, b and dt are not given); at T = 0.003 the slowest points approach the washboard's floor at 0.5"
   fig07_1pla2:
     kind: flow_collapse
     scenes: [pt_smooth]

@@ -131,3 +131,17 @@ def test_exact_reproduces_euler_flow_point(pt_params):
     }
     diff = res["exact"].mean - res["euler"].mean
     assert abs(diff) < 3 * np.hypot(res["exact"].stderr, res["euler"].stderr)
+
+
+@pytest.mark.parametrize(
+    ("change", "key"),
+    [
+        ({"potential": "smooth", "integrator": "exact"}, "integrator"),
+        ({"integrator": "exact", "dt": 0.005, "edge_dt": 0.01}, "edge_dt"),
+        ({"dt_rate_exponent": 1 / 3}, "dt_rate_exponent"),  # Euler's step is bounded by stability
+    ],
+)
+def test_exact_stepping_refuses_what_it_cannot_do(pt_params, change, key):
+    problems = pt.check_params(pt_params | change)
+    assert [p[0] for p in problems] == [key]
+    assert not pt.check_params(pt_params | {"integrator": "exact", "dt": 2.0, "dt_rate_exponent": 1 / 3})
