@@ -1,9 +1,9 @@
 """Checkpoints of a running point: the system's whole state, its random stream and the
 steady-state run's own bookkeeping, written atomically every so many seconds of wall time.
 
-A system's state is every array and scalar among its attributes (arrays that are views of
-FFT buffers are refilled in place, so the views stay views) plus its Generator's bit-generator
-state. The checkpoint is taken between chunks of :func:`yielding.steady.run_to_steady_state`,
+A system's state is what its ``STATE`` names (:mod:`yielding.models.contract`; arrays that
+are views of FFT buffers are refilled in place, so the views stay views) plus its Generator's
+bit-generator state. The checkpoint is taken between chunks of :func:`yielding.steady.run_to_steady_state`,
 whose chunk sizes depend only on the samples done, so a resumed run repeats the uninterrupted
 one bit for bit. A checkpoint carries the digest of what the point was asked to compute; one
 that does not match (the point's parameters changed) is ignored, never resumed.
@@ -21,7 +21,6 @@ from .io import atomic_write
 
 log = logging.getLogger(__name__)
 
-SCALARS = (bool, int, float, np.bool_, np.integer, np.floating)
 RNG = "__rng__"
 KEY = "__key__"
 RUN = "__run__."  # prefix of the steady-state run's own entries
@@ -33,27 +32,34 @@ def point_key(**what) -> str:
 
 
 def system_state(system) -> dict:
-    """Every array and scalar attribute of ``system``, and its random stream's state as JSON."""
-    state = {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in vars(system).items()
-             if isinstance(v, (np.ndarray, *SCALARS))}  # fmt: skip
+    """The attributes ``system.STATE`` names (arrays copied), and its random stream's state as JSON."""
+    state = {}
+    for name in system.STATE:
+        value = getattr(system, name)
+        state[name] = value.copy() if isinstance(value, np.ndarray) else value
     state[RNG] = json.dumps(system.rng.bit_generator.state)
     return state
 
 
 def restore_system(system, state: dict) -> None:
-    """Put ``state`` (from :func:`system_state`) back into ``system``; arrays of the same shape and
-    dtype are overwritten in place."""
-    system.rng.bit_generator.state = json.loads(str(state[RNG]))
-    for key, value in state.items():
-        if key == RNG:
-            continue
-        current = getattr(system, key, None)
-        if isinstance(current, np.ndarray) and current.shape == value.shape and current.dtype == value.dtype:
+    """Put ``state`` (from :func:`system_state`) back into ``system``: arrays overwritten in place
+    (a view of an FFT buffer stays one), scalars as the type they have. A name the system does
+    not declare, a declared one missing, or an array of another shape or dtype is a ValueError."""
+    name = type(system).__name__
+    unknown = sorted(set(state) - set(system.STATE) - {RNG})
+    absent = sorted(set(system.STATE) - set(state))
+    if unknown or absent:
+        raise ValueError(f"checkpoint: {name}.STATE is {system.STATE}; the file has {unknown} more, {absent} fewer")
+    for key in system.STATE:
+        current, value = getattr(system, key), state[key]
+        if isinstance(current, np.ndarray):
+            if current.shape != value.shape or current.dtype != value.dtype:
+                raise ValueError(f"checkpoint: {name}.{key} is {current.dtype}{current.shape}, "
+                                 f"the file's {value.dtype}{value.shape}")  # fmt: skip
             current[...] = value
-        elif isinstance(current, SCALARS):
-            setattr(system, key, type(current)(value.item() if isinstance(value, np.ndarray) else value))
         else:
-            setattr(system, key, np.array(value))
+            setattr(system, key, type(current)(value.item() if isinstance(value, np.ndarray) else value))
+    system.rng.bit_generator.state = json.loads(str(state[RNG]))
 
 
 class Checkpoint:

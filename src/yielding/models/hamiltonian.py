@@ -45,6 +45,7 @@ from ..errors import NonFiniteState
 from ..eshelby import EshelbyFFT, eshelby_kernel
 from ..noise import stream
 from ..trig import sin_2pi
+from .contract import STARTUP_SECONDS, SystemBase, check_lattice
 
 POTENTIALS = ("cuspy", "smooth")
 CUSPY, SMOOTH = range(2)
@@ -139,8 +140,11 @@ def _fill_normals(rng, out, scale):
         out[i] = scale * rng.standard_normal()
 
 
-class HamiltonianSystem:
+class HamiltonianSystem(SystemBase):
     """An L x L lattice at fixed temperature ``T`` and stress ``sigma``."""
+
+    STATE = ("e", "el", "er", "k", "base", "steps", "arrested", "_noise", "_row")
+    SCRATCH = ("_field",)  # the elastic field, transformed from e at the start of each step
 
     def __init__(self, params: dict, T: float, sigma: float, rng: np.random.Generator, key: int, state=None):
         self.params = dict(params)
@@ -163,19 +167,13 @@ class HamiltonianSystem:
             self.set_state(state)
         self._step = _stepper(POTENTIALS.index(params["potential"]))
         self.thermal = self.T > 0.0
-        if self.thermal:
-            rows = max(1, NOISE_BUFFER // self.N)
-            self._noise = np.empty((rows, self.N))
-            self._row = rows  # empty: refill before the first step
+        self._noise = np.empty((max(1, NOISE_BUFFER // self.N) if self.thermal else 0, self.N))  # drawn ahead
+        self._row = len(self._noise)  # empty: refill before the first step
         self.steps = 0
         self.sample_steps = max(1, round(1.0 / self.dt))
         self.min_time = 0.0  # stress-controlled: no strain scale to wait for (t_max and min_eff bound the run)
         self.burn_in = 0.0  # a chain starts from its neighbour's state: MSER finds what transient is left
         self.arrested = False
-
-    @property
-    def time(self) -> float:
-        return self.steps * self.dt
 
     def _noise_row(self):
         if self._row == len(self._noise):
@@ -229,8 +227,7 @@ class HamiltonianSystem:
                 "base": self.base}  # fmt: skip
 
     def set_state(self, state: dict) -> None:
-        if int(state["L"]) != self.L:
-            raise ValueError(f"state is for L = {int(state['L'])}, the system has L = {self.L}")
+        check_lattice(self.L, state)
         self.e[:] = state["e"]
         self.el[:] = state["el"]
         self.er[:] = state["er"]
@@ -273,7 +270,6 @@ def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> 
 # Seconds per site per step, measured by benchmarks/bench_hamiltonian.py at L = 64 to 512
 # (step time over N, the larger of T = 0 and T > 0, rounded up), and the start-up of a job.
 NS_PER_SITE_STEP = {"cuspy": 12.0, "smooth": 16.0}
-STARTUP_SECONDS = 30.0  # interpreter, imports, FFTW planning and a cold JIT compile
 
 
 def estimated_seconds(params: dict, accuracy: dict) -> float:

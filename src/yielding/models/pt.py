@@ -50,6 +50,7 @@ from numba import njit
 from ..errors import NonFiniteState
 from ..noise import fill_eta_h, stream
 from . import ou_cell
+from .contract import STARTUP_SECONDS, SystemBase
 
 POTENTIALS = ("cuspy", "smooth", "omega")
 CUSPY, SMOOTH, OMEGA = range(3)
@@ -313,10 +314,10 @@ def step_length(params: dict, gdot: float) -> float:
     return float(params["dt"]) * (gdot**-exponent if exponent and gdot > 0 else 1.0)
 
 
-class PTSystem:
+class PTSystem(SystemBase):
     """One particle at fixed temperature ``T`` and strain rate ``gdot``, starting at x = w = 0."""
 
-    arrested = False  # it always flows (driven at a strain rate)
+    STATE = ("_state", "_period", "steps")
 
     def __init__(self, params: dict, T: float, gdot: float, rng: np.random.Generator):
         self.params = dict(params)
@@ -342,10 +343,6 @@ class PTSystem:
         # the slowest scale: the time between slips, a period of the potential at rate gdot
         self.min_time = MIN_PERIODS / gdot if gdot > 0 else 0.0
         self.burn_in = 0.0  # it forgets x = w = 0 within a period: MSER finds that transient
-
-    @property
-    def time(self) -> float:
-        return self.steps * self.dt
 
     def run(self, n_blocks: int, steps_per_block: int) -> dict:
         """Advance ``n_blocks * steps_per_block`` steps; per block, the means of both stress
@@ -463,7 +460,6 @@ def trajectory(
 # at a cusp cost about what the Euler code's do.
 NS_PER_STEP = {"cuspy": 15.0, "smooth": 35.0, "omega": 60.0}
 NS_PER_EXACT_STEP = 150.0
-STARTUP_SECONDS = 30.0  # a generous allowance for the interpreter, imports and a cold JIT compile
 
 
 def estimated_seconds(params: dict, accuracy: dict) -> float:

@@ -56,6 +56,7 @@ import numpy as np
 from ...errors import NonFiniteState
 from ...eshelby import EshelbyFFT, eshelby_kernel
 from ...noise import stream
+from ..contract import STARTUP_SECONDS, SystemBase, check_lattice
 from .activation import CUT
 from .loop import RUN_MIN, Counters, _Arrays, _Model, _run
 
@@ -68,15 +69,15 @@ MIN_STRAIN = 5.0  # a run keeps, after its burn-in, at least this strain: each s
 BURN_IN_STRAIN = 8.0  # the relaxation from the start (zero stress, fresh thresholds): dropped before MSER
 
 
-class EPMSystem:
+class EPMSystem(SystemBase):
     """An L x L elasto-plastic lattice at fixed temperature ``T`` and strain rate ``gdot``.
 
     Stresses are ``s_i + steps * v`` with ``v = mu gdot dt``: the uniform loading is a global
     offset, computed the same way by both integrators, so that at T = 0 they are one chain.
-    All mutable state is in attributes (the checkpoint takes every array and scalar).
     """
 
-    arrested = False  # it always flows (driven at a strain rate)
+    STATE = ("s", "sy", "active", "off", "marks", *Counters._fields[:4], "_acc", "_fill", "_quiet", "_run", "_streak")
+    SCRATCH = ("_idx",)
 
     def __init__(self, params: dict, T: float, gdot: float, rng: np.random.Generator, state=None):
         self.params = dict(params)
@@ -128,10 +129,6 @@ class EPMSystem:
                              real_space_sources(L), self.sample_steps)  # fmt: skip
 
     @property
-    def time(self) -> float:
-        return self.steps * self.dt
-
-    @property
     def load(self) -> float:
         return self.steps * self.v
 
@@ -180,8 +177,7 @@ class EPMSystem:
                 "steps_left": np.where(self.active, self.off - self.steps, 0)}  # fmt: skip
 
     def set_state(self, state: dict) -> None:
-        if int(state["L"]) != self.L:
-            raise ValueError(f"state is for L = {int(state['L'])}, the system has L = {self.L}")
+        check_lattice(self.L, state)
         self.s = np.array(state["sigma"], dtype=float)
         self.sy = np.array(state["sy"], dtype=float)
         self.active = np.array(state["active"], dtype=np.bool_)
@@ -213,7 +209,6 @@ def check_params(params: dict) -> list[tuple[str, object, str]]:
 
 # Nanoseconds per site per step of the fixed-step integrator, rounded up from benchmarks/bench_epm.py.
 NS_PER_SITE_STEP = 20.0
-STARTUP_SECONDS = 30.0
 
 
 def estimated_seconds(params: dict, accuracy: dict) -> float:
