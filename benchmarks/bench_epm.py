@@ -25,11 +25,11 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from yielding.config import model_defaults
+from yielding.config import accuracy, model_defaults
 from yielding.io import write_parquet
 from yielding.models import epm
 from yielding.models.epm import release
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 DEFAULTS = model_defaults("epm")
 SCENES = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
@@ -99,7 +99,7 @@ def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
             p = {**DEFAULTS, "L": L, "events": "instantaneous", "dt": dt, "integrator": "event"}
             system = epm.make_system(p, T, gdot, seed=1)
             t = time.perf_counter()
-            res = run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=1e9))
+            res = run_to_steady_state(system, accuracy(rel_err=rel_err, t_max=1e9))
             event_s = time.perf_counter() - t
             fixed = epm.make_system({**p, "integrator": "fixed"}, T, gdot, seed=2, state=system.get_state())
             per_step = seconds_per_step(fixed, 20_000)

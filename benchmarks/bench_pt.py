@@ -17,12 +17,12 @@ import time
 
 import numpy as np
 import pandas as pd
-from numba import njit
 
 from yielding.config import model_defaults
 from yielding.io import write_parquet
 from yielding.models.pt import PTSystem, minus_dV
 from yielding.noise import fill_eta_h
+from yielding.sources import njit
 
 
 @njit(cache=True)

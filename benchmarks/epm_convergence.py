@@ -13,10 +13,10 @@ from concurrent.futures import ProcessPoolExecutor
 
 import pandas as pd
 
-from yielding.config import model_defaults
+from yielding.config import accuracy, model_defaults
 from yielding.io import write_parquet
 from yielding.models import epm
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 CASES = [("finite", dt) for dt in (0.1, 0.05, 0.025, 0.0125)]
 
@@ -26,7 +26,7 @@ def run(task):
     params = model_defaults("epm") | {"L": L, "events": events, "dt": dt}
     system = epm.make_system(params, T, gdot, seed=1)
     cpu = time.process_time()
-    res = run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=1e8))
+    res = run_to_steady_state(system, accuracy(rel_err=rel_err, t_max=1e8))
     return {"events": events, "dt": dt, "L": L, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
             "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
 

@@ -22,10 +22,10 @@ import numpy as np
 import pandas as pd
 
 from yielding.analysis.fits import fit_t0
-from yielding.config import model_defaults
+from yielding.config import accuracy, model_defaults
 from yielding.io import write_parquet
 from yielding.models import epm
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 PAPER_SIGMA_C = 0.8095
 
@@ -34,7 +34,7 @@ def run(task):
     L, dt, T, gdot, rel_err, seed = task
     params = model_defaults("epm") | {"L": L, "dt": dt, "events": "instantaneous", "plastic_strain": "sigma"}
     cpu = time.process_time()
-    res = run_to_steady_state(epm.make_system(params, T, gdot, seed), Accuracy(rel_err=rel_err, t_max=1e9))
+    res = run_to_steady_state(epm.make_system(params, T, gdot, seed), accuracy(rel_err=rel_err, t_max=1e9))
     return {"L": L, "dt": dt, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr, "n_eff": res.n_eff,
             "strain": res.t_sim * gdot, "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
 

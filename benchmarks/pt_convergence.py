@@ -15,10 +15,10 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pandas as pd
 
-from yielding.config import model_defaults
+from yielding.config import accuracy, model_defaults
 from yielding.models.pt import PTSystem
 from yielding.noise import point_rng
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 DTS = [0.005, 0.01, 0.02, 0.05]
 EPSS = [1e-3, 1e-6, 1e-9, 1e-12]
@@ -30,7 +30,7 @@ def run(task):
     params = model_defaults("pt") | {"potential": potential, "dt": dt, "eps": eps}
     system = PTSystem(params, T, gdot, point_rng(1, f"{T:g}", f"{gdot:g}", f"{dt:g}", f"{eps:g}"))
     cpu = time.process_time()
-    res = run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=5e7, min_eff=50))
+    res = run_to_steady_state(system, accuracy(rel_err=rel_err, t_max=5e7, min_eff=50))
     return {"potential": potential, "T": T, "gdot": gdot, "dt": dt, "eps": eps, "sigma": res.mean,
             "sigma_err": res.stderr, "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
 

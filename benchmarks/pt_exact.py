@@ -21,9 +21,9 @@ import time
 
 import pandas as pd
 
-from yielding.config import model_defaults
+from yielding.config import accuracy, model_defaults
 from yielding.models import pt
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 EULER = {"integrator": "euler", "dt": 0.01, "dt_rate_exponent": 0.0}
 EXACT = {"integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3}
@@ -36,7 +36,7 @@ def params(a: float, rule: dict) -> dict:
 
 def run_point(p: dict, T: float, gdot: float, rel_err: float, seed: int = 1):
     cpu = time.process_time()
-    res = run_to_steady_state(pt.make_system(p, T, gdot, seed), Accuracy(rel_err=rel_err, t_max=1e12))
+    res = run_to_steady_state(pt.make_system(p, T, gdot, seed), accuracy(rel_err=rel_err, t_max=1e12))
     return res, time.process_time() - cpu
 
 

@@ -17,10 +17,10 @@ from concurrent.futures import ProcessPoolExecutor
 import pandas as pd
 
 from yielding.analysis.fits import fit_t0
-from yielding.config import model_defaults
+from yielding.config import accuracy, model_defaults
 from yielding.errors import Refused
 from yielding.models import pt
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 THEORY_BETA = {"cuspy": 1.5, "smooth": 2.0, "omega": 11 / 6}
 
@@ -29,7 +29,7 @@ def run(task):
     potential, a, k0, gdot, rel_err, t_max = task
     params = model_defaults("pt") | {"potential": potential, "a": a, "b": 1.0, "k0": k0, "eps": 1e-9, "dt": 0.01}
     cpu = time.process_time()
-    res = run_to_steady_state(pt.make_system(params, 0.0, gdot, 1), Accuracy(rel_err=rel_err, t_max=t_max))
+    res = run_to_steady_state(pt.make_system(params, 0.0, gdot, 1), accuracy(rel_err=rel_err, t_max=t_max))
     return {"a": a, "k0": k0, "T": 0.0, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
             "observable": "sigma", "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
 

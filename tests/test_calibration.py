@@ -7,7 +7,7 @@ import pytest
 from conftest import model_defaults
 from yielding.calibration import calibrate, scatter_ratio
 from yielding.cli import main
-from yielding.steady import Accuracy
+from yielding.config import accuracy
 
 
 def test_the_ratios_interval_covers_honest_errors_at_its_level():
@@ -40,8 +40,8 @@ def test_the_chi2_of_honest_replicas_is_one():
 # of the replicas' variance, 31 degrees of freedom): a false failure rate of 1 % per point (2 %
 # where the true ratio is 1.2); errors halved give a ratio of 2 or more, outside in 99.9 %.
 POINTS = {
-    "pt": ({"potential": "cuspy"}, 0.01, 0.03, Accuracy(rel_err=0.01, t_max=1e5)),
-    "epm": ({"L": 32}, 0.01, 0.01, Accuracy(rel_err=0.005, t_max=1e5)),
+    "pt": ({"potential": "cuspy"}, 0.01, 0.03, accuracy(rel_err=0.01, t_max=1e5)),
+    "epm": ({"L": 32}, 0.01, 0.01, accuracy(rel_err=0.005, t_max=1e5)),
 }
 
 

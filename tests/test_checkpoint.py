@@ -7,8 +7,9 @@ import pytest
 
 from conftest import model_defaults
 from yielding.checkpoint import Checkpoint, restore_system, system_state
+from yielding.config import accuracy
 from yielding.models import MODELS
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 CASES = {
     "pt": ({"potential": "smooth", "eps": 1e-6}, 0.01, 0.05),
@@ -18,7 +19,7 @@ CASES = {
     "epm_event": ({"L": 16, "integrator": "event", "dt": 0.1}, 0.01, 1e-3),
     "epm_athermal": ({"L": 16, "integrator": "event", "dt": 0.1}, 0.0, 1e-3),
 }
-ACCURACY = Accuracy(rel_err=0.004, t_max=2e4, min_eff=20)
+ACCURACY = accuracy(rel_err=0.004, t_max=2e4, min_eff=20)
 CHUNK = 32  # samples in the first chunk: small, so that every case runs several
 
 

@@ -165,3 +165,11 @@ def test_docs_parameter_tables_match_the_schema(group):
         shown = rows[0].split("|")[2].strip()
         default = sub["default"]
         assert (shown == default) if isinstance(default, str) else float(shown) == pytest.approx(default), key
+
+
+def test_the_accuracy_defaults_are_the_schema_s():
+    schema = ycfg.load_schema()["$defs"]["accuracy"]["properties"]
+    assert ycfg.accuracy() == ycfg.accuracy(**{k: v["default"] for k, v in schema.items()})
+    assert ycfg.accuracy(rel_err=0.5).rel_err == 0.5 and ycfg.accuracy().t_max == schema["t_max"]["default"]
+    with pytest.raises(ycfg.ConfigError, match=r"unknown key\(s\) \['rel_error'\]"):
+        ycfg.accuracy(rel_error=0.1)

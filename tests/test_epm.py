@@ -7,10 +7,11 @@ import pytest
 from scipy import stats
 
 from conftest import model_defaults
+from yielding.config import accuracy
 from yielding.eshelby import eshelby_kernel, self_term
 from yielding.models import epm
 from yielding.models.epm import activation, release
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 
 def params(**kw):
@@ -201,7 +202,7 @@ def test_finite_events_last_an_exponential_time():
 
 def run_point(integrator, T, gdot, seed=1, L=16, rel_err=1e-3, **kw):
     system = epm.make_system(params(L=L, integrator=integrator, **kw), T, gdot, seed=seed)
-    return system, run_to_steady_state(system, Accuracy(rel_err=rel_err, t_max=1e6))
+    return system, run_to_steady_state(system, accuracy(rel_err=rel_err, t_max=1e6))
 
 
 def test_the_integrators_are_one_chain_at_zero_temperature():

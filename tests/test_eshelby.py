@@ -85,3 +85,34 @@ def test_a_lattice_missing_from_the_wisdom_is_refused(tmp_path):
     )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert proc.returncode == 1 and "W has no plan for L = 12" in proc.stderr and "fftw-wisdom 12" in proc.stderr
+
+
+def test_the_fftw_library_rule(tmp_path):
+    """pyFFTW's bundled copy (double precision, not libfftw3f), else the environment's lib."""
+    wheel = tmp_path / "site" / "pyfftw"
+    libs = tmp_path / "site" / "pyfftw.libs"
+    env = tmp_path / "env"
+    for folder in (wheel, libs, env / "lib"):
+        folder.mkdir(parents=True)
+    (env / "lib" / "libfftw3.so.3").touch()
+    assert eshelby.fftw_library_path(str(wheel), str(env)) == str(env / "lib" / "libfftw3.so.3")
+    (libs / "libfftw3f-1a2b.so.3.6.9").touch()
+    (libs / "libfftw3-3c4d.so.3.6.9").touch()
+    assert eshelby.fftw_library_path(str(wheel), str(env)) == str(libs / "libfftw3-3c4d.so.3.6.9")
+
+
+def test_the_fftw_library_found_is_the_one_pyfftw_loaded():
+    """The raw plans must share pyFFTW's FFTW (its wisdom, its plans): the library the rule finds
+    is mapped into a process that has imported pyFFTW alone (the OS's own record, /proc/self/maps),
+    and importing this module loads no library (it is found on first use)."""
+    maps = "/proc/self/maps"
+    if not __import__("os").path.exists(maps):
+        pytest.skip("needs /proc (Linux)")
+    code = (
+        "import os, sys, pyfftw; before = open('/proc/self/maps').read()\n"
+        "from yielding import eshelby as e\n"
+        "path = os.path.realpath(e.fftw_library_path(os.path.dirname(pyfftw.__file__), sys.prefix))\n"
+        "print(path in before, e._fftw.cache_info().currsize)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["True", "0"]

@@ -4,10 +4,11 @@ import numpy as np
 import pytest
 
 from conftest import model_defaults
+from yielding.config import accuracy
 from yielding.disorder import widths
 from yielding.eshelby import eshelby_kernel
 from yielding.models import hamiltonian as hm
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 
 def params(**kw):
@@ -155,7 +156,7 @@ def test_athermal_point_draws_no_random_numbers_and_repeats_bit_for_bit():
 def test_flow_stops_below_sigma_c_at_zero_temperature():
     """A finite athermal system below sigma_c comes to rest: a result (arrested, gdot = 0)."""
     system = hm.make_system(params(L=16), 0.0, 0.3, seed=1)
-    res = run_to_steady_state(system, Accuracy(rel_err=0.01, t_max=1e4))
+    res = run_to_steady_state(system, accuracy(rel_err=0.01, t_max=1e4))
     assert res.stop_reason == "arrested"
     assert res.mean == 0.0 and res.t_sim < 1e4
 

@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 from scipy import integrate, stats
 
+from yielding.config import accuracy
 from yielding.models import ou_cell, pt
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 # (u0, W0, k0, v): rising towards the cusp, relaxing down to a centre inside the cell, falling
 # through u = 0 (a driver thrown back), a driver at rest
@@ -124,7 +125,7 @@ def test_exact_reproduces_euler_flow_point(pt_params):
     """At the Euler code's dt both integrators give one flow-curve point (a = 1, T = 0.01,
     gdot = 1e-2) within 3 combined standard errors."""
     params = pt_params | {"a": 1.0, "dt": 0.01}
-    acc = Accuracy(rel_err=0.004, t_max=1e8)
+    acc = accuracy(rel_err=0.004, t_max=1e8)
     res = {
         integrator: run_to_steady_state(pt.make_system(params | {"integrator": integrator}, 0.01, 1e-2, seed), acc)
         for integrator, seed in (("euler", 4), ("exact", 5))

@@ -16,12 +16,13 @@ import pytest
 
 from conftest import model_defaults
 from yielding import errors
+from yielding.config import accuracy
 from yielding.disorder import widths
 from yielding.models import epm, pt
 from yielding.models import hamiltonian as hm
 from yielding.models.epm import activation
 from yielding.noise import fill_eta_h
-from yielding.steady import Accuracy, run_to_steady_state
+from yielding.steady import run_to_steady_state
 
 pytestmark = pytest.mark.filterwarnings("error")  # an overflow/underflow/invalid warning fails the test
 
@@ -223,7 +224,7 @@ def test_epm_activated_flow_at_a_tiny_strain_rate():
         system = epm.make_system(epm_params(), 0.05, gdot, seed=1)
         sample_time = system.sample_steps * system.dt
         with strict():
-            res[gdot] = run_to_steady_state(system, Accuracy(rel_err=0.01, t_max=50 * sample_time, min_eff=10))
+            res[gdot] = run_to_steady_state(system, accuracy(rel_err=0.01, t_max=50 * sample_time, min_eff=10))
     low = res[1e-8]
     assert math.isfinite(low.mean) and math.isfinite(low.stderr) and low.stderr > 0.0
     assert 0.0 < low.mean < res[1e-4].mean - 5 * math.hypot(low.stderr, res[1e-4].stderr)
@@ -424,7 +425,7 @@ def test_pt_non_finite_state_stops_the_run(value):
     assert re.search(r"by step 100\b", msg) and "gdot=0.05" in msg and "'k0': 0.5" in msg
     assert system.get_state()["n"] == 3 and system.steps == 0
     with pytest.raises(errors.NonFiniteState):
-        run_to_steady_state(system, Accuracy(t_max=1e3))
+        run_to_steady_state(system, accuracy(t_max=1e3))
 
 
 @pytest.mark.parametrize("value", [np.nan, np.inf, 1e300])
@@ -443,7 +444,7 @@ def test_hamiltonian_non_finite_state_stops_the_run(value):
     msg = str(err.value)
     assert re.search(r"by step \d+ \(site \d+\)", msg) and "sigma=0.8" in msg and "'L': 8" in msg
     with pytest.raises(errors.NonFiniteState):
-        run_to_steady_state(system, Accuracy(t_max=1e3))
+        run_to_steady_state(system, accuracy(t_max=1e3))
 
 
 @pytest.mark.parametrize("integrator", ["fixed", "event"])
@@ -466,7 +467,7 @@ def test_epm_non_finite_state_stops_the_run(integrator, T):
     state["sigma"][37] = np.inf
     system = epm.make_system(p, T, 1e-2, seed=1, state=state)
     with pytest.raises(errors.NonFiniteState, match=r"by step \d+ .*site \d+"):
-        run_to_steady_state(system, Accuracy(t_max=1e3))
+        run_to_steady_state(system, accuracy(t_max=1e3))
 
 
 # --- float64 throughout -----------------------------------------------------------------------

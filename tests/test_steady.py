@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
+from yielding.config import accuracy
 from yielding.steady import (
-    Accuracy,
     BlockSeries,
     estimate,
     integrated_autocorrelation_time,
@@ -95,7 +95,7 @@ def test_error_bars_match_the_scatter_at_realistic_effective_samples():
     lies 5 and 4 of them from 1.08 (false failures below 0.1 %), and errors off by a factor
     1.5 (std(z) 0.72 or 1.62) fail it. Without the bias correction of tau, or stopping at the
     first check that meets the target, std(z) is 1.19 and 1.11."""
-    acc = Accuracy(rel_err=0.02, t_max=1e6, min_eff=50)
+    acc = accuracy(rel_err=0.02, t_max=1e6, min_eff=50)
     z, n_eff = [], []
     for seed in range(300):
         res = run_to_steady_state(AR1(seed), acc)
@@ -111,26 +111,26 @@ def test_a_run_covers_its_models_slowest_scale_and_drops_its_burn_in():
     spans the system's ``min_time``, and the burn-in's samples never enter the mean: an AR(1)
     started far from its mean, with a burn-in longer than that relaxation, has no transient
     left for MSER to cut and a mean within its error of mu."""
-    quick = run_to_steady_state(AR1(3), Accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
+    quick = run_to_steady_state(AR1(3), accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
     slow = AR1(3)
     slow.min_time = 4 * quick.t_sim
-    res = run_to_steady_state(slow, Accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
+    res = run_to_steady_state(slow, accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
     assert res.t_sim - res.t_transient >= slow.min_time > 3 * quick.t_sim
     burnt = AR1(4, offset=50.0)
     burnt.burn_in = 200.0  # 50 (0.9)^200 ~ 4e-8: relaxed
-    res = run_to_steady_state(burnt, Accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
+    res = run_to_steady_state(burnt, accuracy(rel_err=0.02, t_max=1e6, min_eff=50))
     assert res.t_transient >= 200.0 and abs(res.mean - 1.0) < 4 * res.stderr
 
 
 def test_stops_at_the_time_cap():
-    res = run_to_steady_state(AR1(0), Accuracy(rel_err=1e-6, t_max=5000.0, min_eff=50))
+    res = run_to_steady_state(AR1(0), accuracy(rel_err=1e-6, t_max=5000.0, min_eff=50))
     assert res.stop_reason == "t_max"
     assert res.t_sim == pytest.approx(5000.0)
     assert res.rel_err > 1e-6
 
 
 def test_an_absolute_target_also_stops_the_run():
-    res = run_to_steady_state(AR1(1), Accuracy(rel_err=1e-9, abs_err=2e-3, t_max=1e6, min_eff=50))
+    res = run_to_steady_state(AR1(1), accuracy(rel_err=1e-9, abs_err=2e-3, t_max=1e6, min_eff=50))
     assert res.stop_reason == "abs_err"
     assert res.stderr <= 2e-3
 
@@ -147,7 +147,7 @@ class Stopping(AR1):
 
 
 def test_an_arrested_system_is_a_result():
-    res = run_to_steady_state(Stopping(0), Accuracy(rel_err=1e-3, t_max=1e6))
+    res = run_to_steady_state(Stopping(0), accuracy(rel_err=1e-3, t_max=1e6))
     assert res.stop_reason == "arrested"
     assert (res.mean, res.stderr) == (0.0, 0.0)
     assert res.t_sim == 300

@@ -17,7 +17,7 @@ import jsonschema
 import pandas as pd
 import pyarrow
 
-from . import SOURCE_DIGEST, __version__
+from . import __version__, sources
 from . import config as cfg
 from .checkpoint import Checkpoint, point_key
 from .errors import NonFiniteState, Refused
@@ -107,12 +107,10 @@ def _parameter_help() -> str:
 
 def parse_point(model: str, assignments: list[str]):
     """(values, params, rest, accuracy) of a point's ``key=value`` arguments, accuracy keys included."""
-    from .steady import Accuracy
-
     acc_props = cfg.load_schema()["$defs"]["accuracy"]["properties"]
     values = parse_assignments(model, assignments, acc_props)
     params, rest = _split(model, values, acc_props)
-    return values, params, rest, Accuracy(**{k: rest.pop(k) for k in acc_props})
+    return values, params, rest, cfg.accuracy(**{k: rest.pop(k) for k in acc_props})
 
 
 def cmd_simulate(args) -> None:
@@ -132,7 +130,7 @@ def cmd_simulate(args) -> None:
     if args.checkpoint:
         # what the point computes, from which start, code and FFT plans: a checkpoint of anything else is not resumed
         start = hashlib.sha256(Path(args.state_in).read_bytes()).hexdigest() if args.state_in else ""
-        key = point_key(model=args.model, values=values, start=start, code=SOURCE_DIGEST, wisdom=wisdom)
+        key = point_key(model=args.model, values=values, start=start, code=sources.digest(), wisdom=wisdom)
         checkpoint = Checkpoint(args.checkpoint, key, args.checkpoint_every)
     row, final = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy, state, checkpoint)
     row["scene"] = args.scene
@@ -310,9 +308,18 @@ def build_parser() -> argparse.ArgumentParser:
         prog="yielding", description=__doc__, formatter_class=argparse.RawTextHelpFormatter
     )
     parser.add_argument("--log-level", default="INFO", help="logging level (stderr)")
-    parser.add_argument("--version", action="version", version=f"yielding {__version__} (sources {SOURCE_DIGEST[:16]})")
+    parser.add_argument(
+        "--version", action="version", version=f"yielding {__version__} (sources {sources.digest()[:16]})"
+    )
     sub = parser.add_subparsers(dest="command", required=True)
+    _point_commands(sub)
+    _fit_commands(sub)
+    _output_commands(sub)
+    return parser
 
+
+def _point_commands(sub) -> None:
+    """The commands that run a model: simulate, calibrate-errors, fftw-wisdom, trajectory."""
     p = sub.add_parser("simulate", help="run one point to its steady state", formatter_class=_WithModelParameters)
     p.add_argument("model", help=f"one of {sorted(MODELS)}")
     p.add_argument("assignments", nargs="*", metavar="key=value")
@@ -367,6 +374,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", default="")
     p.set_defaults(func=cmd_trajectory)
 
+
+def _fit_commands(sub) -> None:
+    """The commands that turn points into flow curves, fits and the summary."""
     p = sub.add_parser("aggregate", help="collect points into a flow-curve table")
     p.add_argument("inputs", nargs="+")
     p.add_argument("--out", required=True)
@@ -425,6 +435,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--markdown", required=True, help="Markdown of the tables")
     p.set_defaults(func=cmd_summary)
 
+
+def _output_commands(sub) -> None:
+    """The commands that draw, show, document and check."""
     p = sub.add_parser("figure", help="draw one figure (PDF, PNG and the Parquet of its numbers)")
     p.add_argument("name", help="figNN_LABEL")
     p.add_argument("inputs", nargs="+")
@@ -450,7 +463,6 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check-config", help="validate a config file and count its points")
     p.add_argument("config")
     p.set_defaults(func=cmd_check_config)
-    return parser
 
 
 def main(argv=None) -> int:

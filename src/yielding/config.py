@@ -18,6 +18,7 @@ import yaml
 
 from .keys import fmt
 from .models import MODELS
+from .steady import Accuracy
 
 SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
 
@@ -33,6 +34,14 @@ def load_schema() -> dict:
 def model_defaults(model: str) -> dict:
     """A model's parameters with the schema's defaults."""
     return {k: v["default"] for k, v in load_schema()["$defs"][f"{model}_params"]["properties"].items()}
+
+
+def accuracy(**overrides) -> Accuracy:
+    """A steady-state run's accuracy: the schema's defaults, ``overrides`` on top."""
+    props = load_schema()["$defs"]["accuracy"]["properties"]
+    if unknown := sorted(set(overrides) - set(props)):
+        raise ConfigError(f"accuracy: unknown key(s) {unknown}; allowed: {sorted(props)}")
+    return Accuracy(**({k: v["default"] for k, v in props.items()} | overrides))
 
 
 def key_path(path) -> str:

@@ -8,7 +8,9 @@ origin of site i's interval 0, so that e = 0 falls at a uniform position inside 
 """
 
 import numpy as np
-from numba import njit, uint64
+from numba import uint64
+
+from .sources import njit
 
 _GOLDEN = 0x9E3779B97F4A7C15
 _M1 = 0xBF58476D1CE4E5B9

@@ -12,13 +12,15 @@ with ``q = 2 pi k / L`` on the FFT frequency grid (``numpy.fft.fftfreq``), array
 zero mean), the elasto-plastic model ``q0 = -kappa``.
 
 The transforms are FFTW plans made once on aligned buffers, from the FFTW library that pyFFTW
-ships: pyFFTW's own plan objects (:meth:`EshelbyFFT.fft_pair`), and raw plans of the same
-problems (from the same wisdom) that compiled code executes without returning to Python
-(:func:`convolve`, called by :meth:`EshelbyFFT.apply` and by the models' Numba loops).
+uses (:func:`fftw_library_path` says where it is found; it is loaded on first use): pyFFTW's
+own plan objects (:meth:`EshelbyFFT.fft_pair`), and raw plans of the same problems (from the
+same wisdom) that compiled code executes without returning to Python (:func:`convolve`,
+called by :meth:`EshelbyFFT.apply` and by the models' Numba loops).
 """
 
 import ctypes
 import ctypes.util
+import functools
 import glob
 import os
 import sys
@@ -27,7 +29,9 @@ import weakref
 import llvmlite.binding
 import numpy as np
 import pyfftw
-from numba import njit, types
+from numba import types
+
+from .sources import njit
 
 FORMS = ("continuum", "lattice")
 
@@ -61,15 +65,24 @@ def elastic_field_numpy(e: np.ndarray, G: np.ndarray) -> np.ndarray:
     return np.fft.irfft2(G * np.fft.rfft2(e), s=e.shape)
 
 
-def _fftw_library() -> ctypes.CDLL:
-    """The double-precision FFTW that pyFFTW uses (its bundled copy, else the system's), its
-    symbols made visible to Numba's linker."""
-    here = [os.path.join(os.path.dirname(pyfftw.__file__), os.pardir, "pyfftw.libs", "libfftw3-*.so*"),  # wheel
-            os.path.join(sys.prefix, "lib", "libfftw3.so*")]  # conda  # fmt: skip
-    found = [path for pattern in here for path in sorted(glob.glob(pattern))]
-    path = found[0] if found else ctypes.util.find_library("fftw3")
+def fftw_library_path(pyfftw_dir: str, prefix: str) -> str | None:
+    """Where the double-precision FFTW that pyFFTW uses is, by this rule: the copy a pyFFTW
+    wheel bundles, ``PYFFTW_DIR/../pyfftw.libs/libfftw3-*.so*`` (the first by name); else
+    ``PREFIX/lib/libfftw3.so*`` (a conda environment's); else the system's,
+    ``ctypes.util.find_library("fftw3")``; None if none is found."""
+    patterns = (os.path.join(pyfftw_dir, os.pardir, "pyfftw.libs", "libfftw3-*.so*"),
+                os.path.join(prefix, "lib", "libfftw3.so*"))  # fmt: skip
+    found = [path for pattern in patterns for path in sorted(glob.glob(pattern))]
+    return os.path.normpath(found[0]) if found else ctypes.util.find_library("fftw3")
+
+
+@functools.cache
+def _fftw() -> ctypes.CDLL:
+    """pyFFTW's FFTW (:func:`fftw_library_path`), loaded on first use, its symbols made visible
+    to Numba's linker (:func:`convolve` calls ``fftw_execute``)."""
+    path = fftw_library_path(os.path.dirname(pyfftw.__file__), sys.prefix)
     if path is None:
-        raise ImportError("eshelby: the FFTW library (libfftw3) is not found")
+        raise ImportError("eshelby: the FFTW library (libfftw3) that pyFFTW uses is not found")
     llvmlite.binding.load_library_permanently(path)
     lib = ctypes.CDLL(path)
     for name in ("fftw_plan_dft_r2c_2d", "fftw_plan_dft_c2r_2d"):
@@ -79,7 +92,6 @@ def _fftw_library() -> ctypes.CDLL:
     return lib
 
 
-_FFTW = _fftw_library()
 _FFTW_MEASURE = 0
 _FFTW_WISDOM_ONLY = 1 << 21
 _WISDOM = {"name": ""}  # the wisdom imported, if any: every later plan must then come from it
@@ -116,7 +128,7 @@ def convolve(plans, spectrum, kernel):
 
 def _destroy_plans(*plans) -> None:
     for plan in plans:
-        _FFTW.fftw_destroy_plan(plan)
+        _fftw().fftw_destroy_plan(plan)
 
 
 class EshelbyFFT:
@@ -144,8 +156,9 @@ class EshelbyFFT:
                                         flags=flags)  # fmt: skip
         except RuntimeError as e:
             raise ValueError(missing) from e
-        forward = _FFTW.fftw_plan_dft_r2c_2d(L, L, self.source.ctypes.data, self._spectrum.ctypes.data, raw)
-        inverse = _FFTW.fftw_plan_dft_c2r_2d(L, L, self._spectrum.ctypes.data, self.field.ctypes.data, raw)
+        fftw = _fftw()
+        forward = fftw.fftw_plan_dft_r2c_2d(L, L, self.source.ctypes.data, self._spectrum.ctypes.data, raw)
+        inverse = fftw.fftw_plan_dft_c2r_2d(L, L, self._spectrum.ctypes.data, self.field.ctypes.data, raw)
         if not (forward and inverse):
             _destroy_plans(*(plan for plan in (forward, inverse) if plan))
             raise ValueError(missing)

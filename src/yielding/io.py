@@ -10,14 +10,14 @@ import numba
 import numpy as np
 import pandas as pd
 
-from . import SOURCE_DIGEST, __version__
+from . import __version__, sources
 
 
 def provenance() -> dict:
     """Versions and origin of a result."""
     return {
         "yielding_version": __version__,
-        "yielding_source": SOURCE_DIGEST[:16],  # digest of the package's sources: which code made it
+        "yielding_source": sources.digest()[:16],  # digest of the package's sources: which code made it
         "python": sys.version.split()[0],
         "numpy": np.__version__,
         "numba": numba.__version__,

@@ -38,10 +38,13 @@ CONFIRM = 1.5  # a target first met after n samples must hold again after CONFIR
 
 @dataclass(frozen=True)
 class Accuracy:
-    rel_err: float = 0.01
-    t_max: float = 1.0e6
-    min_eff: int = 50
-    abs_err: float = 0.0
+    """When a run stops (the keys of the config's ``accuracy``; its defaults are the schema's:
+    :func:`yielding.config.accuracy`)."""
+
+    rel_err: float
+    t_max: float
+    min_eff: int
+    abs_err: float
 
 
 @dataclass(frozen=True)

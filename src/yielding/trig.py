@@ -8,7 +8,7 @@ call. Checked against ``numpy.sin`` to a few ulp by ``tests/test_trig.py``.
 
 import math
 
-from numba import njit
+from .sources import njit
 
 _C = tuple((-1) ** n / math.factorial(2 * n + 1) for n in range(11))  # x, -x^3/3!, ..., x^21/21!
 

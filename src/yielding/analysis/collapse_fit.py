@@ -14,10 +14,10 @@ from functools import cached_property
 
 import numpy as np
 import pandas as pd
-from numba import njit
 from scipy.optimize import minimize, minimize_scalar
 
 from ..errors import Refused
+from ..sources import njit
 from .least_squares import half_width
 
 MIN_TEMPERATURES = 2

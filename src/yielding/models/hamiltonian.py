@@ -38,12 +38,12 @@ import functools
 import math
 
 import numpy as np
-from numba import njit
 
 from ..disorder import initial_intervals, width
 from ..errors import NonFiniteState
 from ..eshelby import EshelbyFFT, eshelby_kernel
 from ..noise import stream
+from ..sources import njit
 from ..trig import sin_2pi
 from .contract import STARTUP_SECONDS, SystemBase, check_lattice
 

@@ -21,7 +21,7 @@ piece that holds it.
 
 import math
 
-from numba import njit
+from ..sources import njit
 
 BISECTIONS = 64  # halvings of the bracket of a crossing time: far below one ulp of the step
 

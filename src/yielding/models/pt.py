@@ -45,10 +45,10 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from ..errors import NonFiniteState
 from ..noise import fill_eta_h, stream
+from ..sources import njit
 from . import ou_cell
 from .contract import STARTUP_SECONDS, SystemBase
 

@@ -7,7 +7,8 @@ docstring)."""
 import math
 
 import numpy as np
-from numba import njit
+
+from ...sources import njit
 
 CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CUT: thinned
 QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch

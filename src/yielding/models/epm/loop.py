@@ -4,8 +4,8 @@ with the mean stress recorded sample by sample."""
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
+from ...sources import njit
 from .activation import QUIET, THERMAL, _activate, _finite_sources, _quiet_stretch
 from .release import _propagate, _renew, _sources
 

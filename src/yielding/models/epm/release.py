@@ -3,9 +3,9 @@ in real space for a few sources or by one FFT pair, and the new thresholds of th
 events end."""
 
 import numpy as np
-from numba import njit
 
 from ...eshelby import convolve
+from ...sources import njit
 
 
 @njit(cache=True)
