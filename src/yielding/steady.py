@@ -224,13 +224,12 @@ def run_to_steady_state(
     sample_time = system.sample_steps * system.dt
     max_samples = max(1, int(np.floor(acc.t_max / sample_time)))
     burned = min(int(np.ceil(system.burn_in / sample_time)), max_samples // 2)
-    done = 0
     saved = checkpoint.load(system) if checkpoint is not None else None
     if saved is not None:
         series.restore(saved)
-        done = int(saved["done"])
-    start = last_report = time.monotonic()
+    done = int(saved["done"]) if saved is not None else 0
     met_at = int(saved["met_at"]) if saved is not None and "met_at" in saved else 0  # samples when first met
+    start = last_report = time.monotonic()
     while True:
         chunk = int(min(max(first_chunk, done // 4), max_chunk, max_samples - done))
         samples = system.advance(chunk)
@@ -238,62 +237,46 @@ def run_to_steady_state(
         done += chunk
         if system.arrested:
             log.info("t=%.4g steps=%d: the system stopped flowing -> stop (arrested)", system.time, system.steps)
-            return SteadyState(
-                mean=0.0,
-                stderr=0.0,
-                rel_err=0.0,
-                n_eff=0.0,
-                tau_int=0.0,
-                t_transient=system.time,
-                t_sim=system.time,
-                steps=system.steps,
-                stop_reason="arrested",
-                settled=True,
-                n_blocks=series.n,
-                block_time=series.width * sample_time,
-            )
-        if done < max_samples and (done <= burned or series.n < 4):  # still in the burn-in
-            if checkpoint is not None and checkpoint.due():
-                checkpoint.save(system, series.state() | {"done": done, "met_at": met_at})
-            continue
-        est = estimate(series.values)
-        block_time = series.width * sample_time
-        met = target_met(est, acc, (est.n - est.truncated) * block_time >= system.min_time)
-        met_at = (met_at or done) if met else 0
-        confirmed = met if met and done >= CONFIRM * met_at else None
-        reason = confirmed or ("t_max" if done >= max_samples else None)
-        now = time.monotonic()
-        if reason or now - last_report >= report_every:
-            last_report = now
-            log.info(
-                "t=%.4g steps=%d mean=%.6g rel_err=%.3g (target %.3g) n_eff=%.1f (min %d) transient=%d/%d blocks%s",
-                system.time,
-                system.steps,
-                est.mean,
-                est.rel_err,
-                acc.rel_err,
-                est.n_eff,
-                acc.min_eff,
-                est.truncated,
-                est.n,
-                f" -> stop ({reason})"
-                if reason
-                else f", about {eta(est, acc, done, max_samples, now - start):.0f} s left",
-            )
-        if reason:
-            return SteadyState(
-                mean=est.mean,
-                stderr=est.stderr,
-                rel_err=est.rel_err,
-                n_eff=est.n_eff,
-                tau_int=est.tau * block_time,
-                t_transient=burned * sample_time + est.truncated * block_time,
-                t_sim=system.time,
-                steps=system.steps,
-                stop_reason=reason,
-                settled=est.settled,
-                n_blocks=est.n,
-                block_time=block_time,
-            )
+            still = Estimate(0.0, 0.0, 0.0, 0.0, 0, series.n, True)
+            return _result(system, still, "arrested", system.time, series.width * sample_time)
+        if done >= max_samples or (done > burned and series.n >= 4):  # past the burn-in
+            est = estimate(series.values)
+            block_time = series.width * sample_time
+            met = target_met(est, acc, (est.n - est.truncated) * block_time >= system.min_time)
+            met_at = (met_at or done) if met else 0
+            reason = (met if met and done >= CONFIRM * met_at else None) or ("t_max" if done >= max_samples else None)
+            now = time.monotonic()
+            if reason or now - last_report >= report_every:
+                last_report = now
+                left = f", about {eta(est, acc, done, max_samples, now - start):.0f} s left"
+                _progress(system, est, acc, f" -> stop ({reason})" if reason else left)
+            if reason:
+                return _result(system, est, reason, burned * sample_time + est.truncated * block_time, block_time)
         if checkpoint is not None and checkpoint.due():
             checkpoint.save(system, series.state() | {"done": done, "met_at": met_at})
+
+
+def _progress(system, est: Estimate, acc: Accuracy, tail: str) -> None:
+    log.info(
+        "t=%.4g steps=%d mean=%.6g rel_err=%.3g (target %.3g) n_eff=%.1f (min %d) transient=%d/%d blocks%s",
+        system.time, system.steps, est.mean, est.rel_err, acc.rel_err, est.n_eff, acc.min_eff, est.truncated, est.n,
+        tail,
+    )  # fmt: skip
+
+
+def _result(system, est: Estimate, reason: str, t_transient: float, block_time: float) -> SteadyState:
+    """The run's :class:`SteadyState` from its last estimate (times in model units)."""
+    return SteadyState(
+        mean=est.mean,
+        stderr=est.stderr,
+        rel_err=est.rel_err,
+        n_eff=est.n_eff,
+        tau_int=est.tau * block_time,
+        t_transient=t_transient,
+        t_sim=system.time,
+        steps=system.steps,
+        stop_reason=reason,
+        settled=est.settled,
+        n_blocks=est.n,
+        block_time=block_time,
+    )

@@ -259,17 +259,38 @@ def fit_collapse(
             f"1/alpha in {list(inv_alpha_range)}, sigma_c in {list(bounds[2])}"
         )
     scale = float(np.sqrt(max(1.0, S_min)))
+    boot = _bootstrap(c, bounds, n_min, scale, n_boot, boot_grid, seed)
+    result = _record(c, best, S_min, scale, bounds, boot, sigma_c is not None)
+    if theory is not None:
+        sigma_c, value = _best_sigma_c(_objective(c, n_min), *theory, bounds[2])
+        result.update(
+            theory_psi=theory[0],
+            theory_inv_alpha=theory[1],
+            theory_sigma_c=sigma_c,
+            theory_S=value if value < PENALTY else float("nan"),
+        )
+    table = pd.concat([land.assign(part="grid"), boot.assign(part="bootstrap")], ignore_index=True)
+    return result, table
+
+
+def _bootstrap(c: Curves, bounds, n_min: int, scale: float, n_boot: int, grid: int, seed: int) -> pd.DataFrame:
+    """The global search's best (psi, 1/alpha, sigma_c, S, beta) on ``n_boot`` replicas of the
+    curves redrawn within their error bars times ``scale`` (replicas without overlap dropped)."""
     rng = np.random.default_rng(seed)
     reps = []
     for _ in range(n_boot):
-        _, p, value = _global_min(_objective(c.resampled(rng, scale), n_min), bounds, boot_grid)
+        _, p, value = _global_min(_objective(c.resampled(rng, scale), n_min), bounds, grid)
         reps.append((*p, value))
     boot = pd.DataFrame(reps, columns=["psi", "inv_alpha", "sigma_c", "S"])
-    boot = boot[boot["S"] < PENALTY].assign(beta=lambda b: b["psi"] / b["inv_alpha"])
+    return boot[boot["S"] < PENALTY].assign(beta=lambda b: b["psi"] / b["inv_alpha"])
+
+
+def _record(c: Curves, best, S_min: float, scale: float, bounds, boot: pd.DataFrame, fixed: bool) -> dict:
+    """The collapse fit's record: the best point, its bootstrap errors, and the data it saw."""
     names = ["psi", "inv_alpha", "sigma_c", "beta"]
     err = dict(zip(names, half_width(boot[names].to_numpy()), strict=True))
     x, y = scaling_variables(c, *best)
-    result = {
+    return {
         "fit": "collapse",
         "psi": best[0],
         "psi_err": err["psi"],
@@ -283,7 +304,7 @@ def fit_collapse(
         "S_min": S_min,
         "error_scale": scale,
         "at_bound": bool(any(np.isclose(best[k], bounds[k][j]) for k in range(2) for j in range(2))),
-        "sigma_c_fixed": sigma_c is not None,
+        "sigma_c_fixed": fixed,
         "n_points": len(c.T),
         "n_overlap": measure(c, *best)[1],
         "n_temperatures": len(c.starts) - 1,
@@ -296,13 +317,3 @@ def fit_collapse(
         "n_boot": len(boot),
         "measured": c.measured_name,
     }
-    if theory is not None:
-        sigma_c, value = _best_sigma_c(_objective(c, n_min), *theory, bounds[2])
-        result.update(
-            theory_psi=theory[0],
-            theory_inv_alpha=theory[1],
-            theory_sigma_c=sigma_c,
-            theory_S=value if value < PENALTY else float("nan"),
-        )
-    table = pd.concat([land.assign(part="grid"), boot.assign(part="bootstrap")], ignore_index=True)
-    return result, table

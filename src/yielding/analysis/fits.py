@@ -203,7 +203,13 @@ def fit_t0(
     (fit, model, x, _, _), rows, rule = _choose_run(candidates, p_min)
     samples = _range_bootstrap(candidates, (model, x), fit, p_min, n_boot, np.random.default_rng(seed))
     samples[:, 2] = np.exp(samples[:, 2])
-    boot_err = half_width(samples)
+    return _power_law_record(fit, half_width(samples)) | _points_used(
+        rows, len(candidates), rule, p_min, n_boot, measured
+    )
+
+
+def _power_law_record(fit, boot_err: np.ndarray) -> dict:
+    """A power-law T = 0 fit's parameters with curvature and bootstrap errors, and its chi2."""
     A = float(np.exp(fit.params[2]))
     return {
         "fit": "T0",
@@ -222,7 +228,6 @@ def fit_t0(
         "chi2_dof": fit.chi2 / fit.dof,
         "p_value": fit.p_value,
         "error_scale": fit.scale,
-        **_points_used(rows, len(candidates), rule, p_min, n_boot, measured),
     }
 
 

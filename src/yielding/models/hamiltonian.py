@@ -70,7 +70,12 @@ def disorder_key(seed: int) -> int:
 
 @functools.cache
 def _stepper(potential: int):
-    """The compiled per-site pass for one potential (a compile-time constant of the closure)."""
+    """The compiled per-site pass for one potential (a compile-time constant of the closure).
+
+    Longer than most functions here, by design: the update of every site and the walk of the
+    sites that left their interval are one compiled pass over the lattice, so that the update
+    loop vectorises and each site is read once per step.
+    """
 
     @njit(cache=True, fastmath=FASTMATH, error_model="numpy")
     def step(e, field, el, er, k, key, sigma, dt, amplitude, noise):

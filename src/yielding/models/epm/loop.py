@@ -135,6 +135,10 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
     first activation, ``streak`` counting the current one) is at least ``RUN_MIN`` steps:
     shorter ones cost more to find than to step through. The choice depends on the chain's
     past only, and both give the next steps' law, so it leaves the chain's law unchanged.
+
+    One function, by design: the counters stay local to the compiled loop over steps (each
+    part of a step is its own function above); split further, they would be packed and
+    unpacked at every step.
     """
     steps, sum_s, events, ffts, acc, fill, quiet, run, streak = counters
     n = a.s.size
