@@ -65,3 +65,36 @@ def test_theory_and_analysis_defaults_are_filled_in():
     assert config["scenes"]["pt_omega"]["theory"]["paper"] == {}
     fig = config["figures"]["fig12_collapse_pt_cuspy"]
     assert fig["psi_range"] == [0.25, 2.5] and fig["min_snr"] == 3.0 and fig["bootstrap"] == 20
+
+
+def _schema_default(sub) -> object:
+    """A schema default as the analysis reads it: +-1e300 is an open bound, lists are tuples."""
+    value = sub["default"]
+    if isinstance(value, float) and abs(value) >= 1e300:
+        return float("inf") if value > 0 else -float("inf")
+    return tuple(value) if isinstance(value, list) else value
+
+
+def test_the_analysis_defaults_are_the_schema_s():
+    """The fit functions' own defaults (for a caller outside the workflow) say what the schema
+    says: one meaning of each default, as a mutation of either shows."""
+    import inspect
+
+    from yielding.analysis.collapse_fit import fit_collapse, selected_rows
+    from yielding.analysis.fits import fit_t0
+    from yielding.cli import COLLAPSE_SEARCH, COLLAPSE_SELECTION
+
+    defs = ycfg.load_schema()["$defs"]
+    figure = next(b["then"]["properties"] for b in defs["figure"]["allOf"]
+                  if b["if"]["properties"]["kind"].get("const") == "collapse_quality")  # fmt: skip
+    fit_T0 = defs["scene"]["properties"]["fit_T0"]["properties"]
+    pairs = [(selected_rows, {k: k for k in COLLAPSE_SELECTION}, figure),
+             (fit_collapse, COLLAPSE_SEARCH, figure), (fit_t0, {k: k for k in fit_T0}, fit_T0)]  # fmt: skip
+    checked = 0
+    for func, names, props in pairs:
+        signature = inspect.signature(func).parameters
+        for key, arg in names.items():
+            default = signature[arg].default
+            assert _schema_default(props[key]) == (tuple(default) if isinstance(default, tuple) else default), key
+            checked += 1
+    assert checked == len(COLLAPSE_SELECTION) + len(COLLAPSE_SEARCH) + len(fit_T0)
