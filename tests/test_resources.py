@@ -82,6 +82,27 @@ def test_each_point_asks_for_twice_its_models_bound(snakemake_exe, tmp_path):
     assert len(minutes) >= 3  # at least the three PT scenes' bounds differ
 
 
+def test_with_an_earlier_run_each_point_asks_for_three_times_its_predicted_wall_time(snakemake_exe, tmp_path):
+    """An earlier run that recorded 100 s for every pt_cuspy point (at the config's accuracy):
+    those points ask for 1 + 300 // 60 = 6 minutes; a scene it lacks, for twice its bound."""
+    config_file = ROOT / "config" / "ci.yaml"
+    config = ycfg.validate(yaml.safe_load(config_file.read_text()))
+    earlier = tmp_path / "earlier"
+    for point in ycfg.scene_points(config, "pt_cuspy"):
+        row = {"scene": "pt_cuspy", "model": "pt", "T": point.T, "gdot": point.value, "sigma": 0.5,
+               "observable": "sigma", "wall_s": 100.0, "steps": 1, "t_sim": 1.0, "stop_reason": "t_max",
+               "target_rel_err": 0.02}  # fmt: skip
+        path = earlier / "points" / f"{point.stem}.parquet"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        pd.DataFrame([row]).to_parquet(path)
+    args = ["--configfile", str(config_file), "--config", f"runtime_from={earlier}"]
+    jobs = [j for j in dry_run_jobs(snakemake_exe, tmp_path, *args) if j["rule"] == "simulate"]
+    smooth = config["scenes"]["pt_smooth"]
+    bound = ycfg.MODELS["pt"].estimated_seconds(smooth["params"], smooth["accuracy"])
+    asked = {j["wildcards"]["scene"]: int(j["resources"]["runtime"]) for j in jobs}
+    assert asked["pt_cuspy"] == 6 and asked["pt_smooth"] == 1 + int(2 * bound) // 60 != 6
+
+
 def test_the_profile_leaves_site_keys_to_the_users_own():
     profile = yaml.safe_load(PROFILE.read_text())
     assert profile["executor"] == "slurm"

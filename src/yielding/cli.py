@@ -280,17 +280,38 @@ def cmd_config_reference(args) -> None:
     write_bytes((config_reference() + "\n").encode(), args.out)
 
 
-def cmd_check_config(args) -> None:
+def cmd_estimate(args) -> None:
+    from .cost import job_overhead, load_records, makespan, predict
+
+    config = _read_config(args.config)
+    overhead = job_overhead(args.results)
+    pred = predict(config, load_records(Path(args.results) / "points"), speed=args.speed)
+    pred["job_s"] = pred["seconds"] + overhead * args.speed
+    table = pred.groupby("scene", sort=False).agg(
+        points=("job_s", "size"), from_records=("basis", lambda b: int((b != "bound").sum())),
+        core_hours=("job_s", lambda s: s.sum() / 3600), longest_s=("job_s", "max"))  # fmt: skip
+    print(table.to_markdown(floatfmt=".3g"))
+    wall = makespan(pred["job_s"], args.cores) / 60
+    print(f"\n{len(pred)} points: {pred['job_s'].sum() / 3600:.3g} core-hours, {overhead:.2g} s of start-up a job "
+          f"included (measured in {args.results}); wall time on {args.cores} cores about {wall:.3g} min")  # fmt: skip
+
+
+def _read_config(path) -> dict:
+    """The validated config in the YAML file ``path`` (:class:`ConfigError` naming the file)."""
     import yaml
 
     try:
-        with open(args.config) as f:
+        with open(path) as f:
             config = yaml.safe_load(f)
     except OSError as err:
-        raise cfg.ConfigError(f"{args.config} cannot be read: {err.strerror}") from None
+        raise cfg.ConfigError(f"{path} cannot be read: {err.strerror}") from None
     except yaml.YAMLError as err:
-        raise cfg.ConfigError(f"{args.config} is not valid YAML: {err}") from None
-    config = cfg.validate(config)
+        raise cfg.ConfigError(f"{path} is not valid YAML: {err}") from None
+    return cfg.validate(config)
+
+
+def cmd_check_config(args) -> None:
+    config = _read_config(args.config)
     n = sum(len(cfg.scene_points(config, s)) for s in config["scenes"])
     print(f"{args.config}: valid; {len(config['scenes'])} scenes, {n} points, {len(config['figures'])} figures")
 
@@ -437,7 +458,20 @@ def _fit_commands(sub) -> None:
 
 
 def _output_commands(sub) -> None:
-    """The commands that draw, show, document and check."""
+    """The commands that draw, show, document, check and estimate."""
+    p = sub.add_parser(
+        "estimate",
+        help="predict a config's cost: core-hours per scene and in all, wall time on N cores",
+        description="Predict each point's wall time from the points of a run already made (--results), "
+        "scaled to the config's accuracy and lattice size (yielding.cost), plus each job's start-up "
+        "measured in that run; a scene without records gets its model's bound.",
+    )
+    p.add_argument("config")
+    p.add_argument("--results", default="results", help="a run's results folder (its points and benchmarks)")
+    p.add_argument("--cores", type=int, default=2, help="cores the wall time is given for")
+    p.add_argument("--speed", type=float, default=1.0, help="seconds here per second where the records ran")
+    p.set_defaults(func=cmd_estimate)
+
     p = sub.add_parser("figure", help="draw one figure (PDF, PNG and the Parquet of its numbers)")
     p.add_argument("name", help="figNN_LABEL")
     p.add_argument("inputs", nargs="+")

@@ -19,6 +19,14 @@ properties:
     description: >
       wall seconds between a running point's checkpoints (results/checkpoints/, removed when
       the point is done); a killed job started again resumes from its last one
+  runtime_from:
+    type: string
+    default: ""
+    description: >
+      results folder of an earlier run (e.g. of config/config.yaml): each point's scheduler
+      time limit is then 3 times its wall time predicted from that run's points (yielding
+      estimate); a scene that run lacks, and every scene when this is empty, gets twice its
+      model's bound (estimated_seconds)
   scenes:
     description: the scenes, by name (a name is a letter, then letters, digits or _)
     type: object

@@ -1,4 +1,5 @@
 # Config loading and validation, and the helpers that turn a config into target lists.
+import functools
 import json
 import shlex
 import sys
@@ -48,6 +49,14 @@ wildcard_constraints:
     T=r"[0-9.e+-]+",
     drive=r"gdot|sigma",
     value=r"[0-9.e+-]+",
+
+
+@functools.cache
+def runtimes():
+    """Every point's time limit in minutes, computed once (it reads the runtime_from run)."""
+    from yielding.cost import runtime_minutes
+
+    return runtime_minutes(config)
 
 
 def point_file(p):

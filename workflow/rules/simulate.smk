@@ -32,17 +32,9 @@ rule simulate:
     conda:
         "../envs/yielding.yaml"
     resources:
-        # Twice the model's bound on the wall time of a point (for nodes slower than the one
-        # its cost figures come from), in whole minutes.
-        runtime=lambda w: 1
-        + int(
-            2
-            * ycfg.MODELS[config["scenes"][w.scene]["model"]].estimated_seconds(
-                config["scenes"][w.scene]["params"],
-                config["scenes"][w.scene]["accuracy"],
-            )
-        )
-        // 60,
+        # minutes: 3 times the wall time predicted from the run in runtime_from, or twice the
+        # model's bound (yielding.cost.runtime_minutes)
+        runtime=lambda w: runtimes()[f"{w.scene}/T={w.T}/{w.drive}={w.value}"],
         mem_mb=1000,
         cpus_per_task=lambda w, threads: threads,
     params:

@@ -1,0 +1,163 @@
+"""What a config's points cost, predicted from points already run.
+
+A point's wall time and run length (``wall_s``, ``t_sim``) are read off the recorded points of
+its scene (``results/points``): at one temperature their logs are linear in log gdot (in
+sigma, for a stress-driven model) between the recorded driving values, and along the last two
+beyond them; between recorded temperatures they are linear in log T, and T = 0 is read only
+from T = 0. Three corrections, each a scaling law:
+
+- accuracy: a run stopped by its relative-error target lasts ``(rel_err_rec / rel_err)^2``
+  times as long (the error of a mean falls as 1/sqrt(time));
+- size: a lattice step costs ``L^2 log L`` (an FFT pair), for the same run length;
+- machine: ``speed``, seconds here per second where the records ran.
+
+A predicted run longer than the scene's t_max is cut there (its wall time in proportion); a
+scene without records gets its model's bound (``estimated_seconds``), marked ``bound``.
+"""
+
+import heapq
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .models import MODELS
+
+RECORD_COLUMNS = ("scene", "model", "T", "gdot", "sigma", "observable", "wall_s", "steps", "t_sim", "stop_reason",
+                  "target_rel_err")  # fmt: skip
+
+
+def load_records(folder) -> pd.DataFrame:
+    """Every recorded point under ``folder`` (a run's ``points``), with its driving value as ``drive``."""
+    files = sorted(Path(folder).rglob("*.parquet"))
+    if not files:
+        return no_records()
+    parts = []
+    for f in files:
+        row = pd.read_parquet(f)
+        parts.append(row[[c for c in (*RECORD_COLUMNS, "L") if c in row]].assign(path=str(f)))
+    table = pd.concat(parts, ignore_index=True)
+    if "L" not in table:
+        table["L"] = np.nan
+    return table.assign(drive=table["gdot"].where(table["observable"] == "sigma", table["sigma"]))
+
+
+def no_records() -> pd.DataFrame:
+    """The records of a run that has none."""
+    return pd.DataFrame(columns=[*RECORD_COLUMNS, "L", "drive", "path"])
+
+
+def _along(x: np.ndarray, y: np.ndarray, x0: float) -> float:
+    """y at x0 on the broken line through (x, y) (x increasing), extended along its end segments."""
+    if len(x) == 1:
+        return float(y[0])
+    k = int(np.clip(np.searchsorted(x, x0) - 1, 0, len(x) - 2))
+    return float(y[k] + (y[k + 1] - y[k]) * (x0 - x[k]) / (x[k + 1] - x[k]))
+
+
+def _at_temperature(rows: pd.DataFrame, value: float, log_drive: bool, column: str) -> float:
+    """log of ``column`` at driving ``value`` along one temperature's recorded points."""
+    rows = rows.sort_values("drive")
+    x = rows["drive"].to_numpy(float)
+    y = np.log(rows[column].to_numpy(float))
+    if log_drive:
+        return _along(np.log(x), y, math.log(value))
+    return _along(x, y, value)
+
+
+def _log_at(rows: pd.DataFrame, T: float, value: float, log_drive: bool, column: str) -> float | None:
+    """log of ``column`` at (T, value) from a scene's records; None without a record at T = 0
+    for T = 0, or at T > 0 for T > 0."""
+    rows = rows[(rows["T"] > 0) == (T > 0)]
+    if rows.empty:
+        return None
+    temps = np.unique(rows["T"].to_numpy(float))
+    if T == 0 or len(temps) == 1:
+        return _at_temperature(rows[rows["T"] == temps[0]], value, log_drive, column)
+    at = [_at_temperature(rows[rows["T"] == t], value, log_drive, column) for t in temps]
+    return _along(np.log(temps), np.array(at), math.log(T))
+
+
+def scaled_records(rows: pd.DataFrame, spec: dict) -> pd.DataFrame:
+    """A scene's records brought to its config: ``t_sim`` times ``(rel_err_rec / rel_err)^2`` where
+    the record stopped on its relative-error target, ``wall_s`` times that and ``L^2 log L`` per
+    step."""
+    target = float(spec["accuracy"]["rel_err"])
+    stopped = (rows["stop_reason"] == "rel_err").to_numpy()
+    accuracy = np.where(stopped, (rows["target_rel_err"].to_numpy(float) / target) ** 2, 1.0)
+    size = np.ones(len(rows))
+    if (L := spec["params"].get("L")) is not None:
+        L_rec = rows["L"].to_numpy(float)
+        size = (L / L_rec) ** 2 * math.log(L) / np.log(L_rec)
+    return rows.assign(t_sim=rows["t_sim"] * accuracy, wall_s=rows["wall_s"] * accuracy * size)
+
+
+def predict(config: dict, records: pd.DataFrame, speed: float = 1.0) -> pd.DataFrame:
+    """One row per point of ``config`` (validated): ``scene, model, T, value, seconds, t_sim, basis``.
+    ``basis``: ``record`` (read off the scene's records), ``t_max`` (that, cut where the run
+    length reaches t_max) or ``bound`` (no records: the model's bound, t_sim NaN)."""
+    from .config import scene_points
+
+    out = []
+    for scene, spec in config["scenes"].items():
+        module = MODELS[spec["model"]]
+        rows = records[(records["scene"] == scene) & (records["model"] == spec["model"])]
+        rows = scaled_records(rows, spec)
+        t_max = float(spec["accuracy"]["t_max"])
+        for p in scene_points(config, scene):
+            log_wall = _log_at(rows, p.T, p.value, module.DRIVE == "gdot", "wall_s")
+            if log_wall is None:
+                seconds, t_sim, basis = module.estimated_seconds(spec["params"], spec["accuracy"]), math.nan, "bound"
+            else:
+                t_sim = math.exp(_log_at(rows, p.T, p.value, module.DRIVE == "gdot", "t_sim"))
+                seconds, basis = math.exp(log_wall) * speed, "record"
+                if t_sim > t_max:
+                    seconds, t_sim, basis = seconds * t_max / t_sim, t_max, "t_max"
+            out.append({"scene": scene, "model": spec["model"], "T": p.T, "value": p.value, "seconds": seconds,
+                        "t_sim": t_sim, "basis": basis})  # fmt: skip
+    return pd.DataFrame(out)
+
+
+def makespan(seconds, cores: int) -> float:
+    """Wall time of jobs of ``seconds`` on ``cores``, longest first to the least loaded core."""
+    loads = [0.0] * max(1, int(cores))
+    for s in sorted(seconds, reverse=True):
+        heapq.heapreplace(loads, loads[0] + s)
+    return max(loads)
+
+
+def job_overhead(results) -> float:
+    """Median seconds a recorded simulate job spent outside its point's own ``wall_s`` (process
+    start, imports, compiled-code loads, FFT plans): Snakemake's benchmark files against the
+    points' records in ``results``; 0 if there are none."""
+    results = Path(results)
+    extra = []
+    for tsv in (results / "benchmarks" / "simulate").rglob("*.tsv"):
+        point = results / "points" / tsv.relative_to(results / "benchmarks" / "simulate").with_suffix(".parquet")
+        if point.exists():
+            job = float(pd.read_csv(tsv, sep="\t")["s"].iloc[0])
+            extra.append(job - float(pd.read_parquet(point)["wall_s"].iloc[0]))
+    return float(np.median(extra)) if extra else 0.0
+
+
+RUNTIME_MARGIN = 3.0  # a point's SLURM runtime over its predicted wall time (covers 1.5x scatter on a 2x slower node)
+BOUND_MARGIN = 2.0  # without records: over the model's bound (for nodes slower than the one it was measured on)
+
+
+def runtime_minutes(config: dict) -> dict[str, int]:
+    """Each point's scheduler time limit in whole minutes, by its stem (``scene/T=../gdot=..``):
+    ``RUNTIME_MARGIN`` times its wall time predicted from the run in ``config["runtime_from"]``
+    where that run has records of its scene, else ``BOUND_MARGIN`` times its model's bound."""
+    from .config import scene_points
+
+    folder = config.get("runtime_from", "")
+    records = load_records(Path(folder) / "points") if folder else no_records()
+    pred = predict(config, records)
+    minutes = {}
+    for scene in config["scenes"]:
+        rows = pred[pred["scene"] == scene]
+        for p, (_, r) in zip(scene_points(config, scene), rows.iterrows(), strict=True):
+            margin = BOUND_MARGIN if r["basis"] == "bound" else RUNTIME_MARGIN
+            minutes[p.stem] = 1 + int(margin * r["seconds"]) // 60
+    return minutes
