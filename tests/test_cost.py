@@ -105,3 +105,30 @@ def test_a_config_that_is_not_yaml_is_named(tmp_path, capsys):
     assert main(["estimate", str(bad), "--results", str(tmp_path)]) == 2
     assert f"{bad} is not valid YAML" in capsys.readouterr().err
     assert math.isfinite(makespan([], 2))
+
+
+def test_another_machine_s_speed_is_the_ratio_of_its_kernels_times(tmp_path, monkeypatch, capsys):
+    """Records made on host "there", whose calibration took half the seconds of this machine's for
+    the PT exact kernel: this machine's predictions are twice the records' (read exactly off a
+    single record); without "there"'s calibration, the speed is 1 and the output says why."""
+    import json
+    import platform
+
+    recs = records([(0, 1e-2, 5.0, 1e3, "t_max", 0.02)]).assign(host="there")
+    config = scene([0], [1e-2], **PT)
+    assert one(config, recs, speed={"s": 2.0})["seconds"] == pytest.approx(10.0)
+    cache = tmp_path / "cache"
+    monkeypatch.setenv("XDG_CACHE_HOME", str(cache))
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(config))
+    row = recs.iloc[0].to_dict() | {"observable": "sigma", "sigma": 0.5, "steps": 1}
+    write_parquet(pd.DataFrame([row]), tmp_path / "run" / "points" / "s" / "p.parquet")
+    estimate = ["estimate", str(tmp_path / "c.yaml"), "--results", str(tmp_path / "run"), "--cores", "1"]
+    assert main(estimate) == 0
+    assert "speed 1: no calibration" in capsys.readouterr().out
+    for host, seconds in ((platform.node(), 2.0), ("there", 1.0)):
+        path = cache / "yielding" / "kernels" / f"{host}.json"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps({"seconds": {"pt_exact": seconds, "pt_euler": 1.0, "hamiltonian": 1.0, "epm": 1.0}}))
+    assert main(estimate) == 0
+    out = capsys.readouterr().out
+    assert "speeds from" in out and "wall time on 1 cores about 0.167 min" in out  # 10 s

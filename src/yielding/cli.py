@@ -281,19 +281,48 @@ def cmd_config_reference(args) -> None:
 
 
 def cmd_estimate(args) -> None:
-    from .cost import job_overhead, load_records, makespan, predict
+    import platform
+
+    from .cost import calibration_path, job_overhead, load_records, makespan, predict, speeds
 
     config = _read_config(args.config)
+    records = load_records(Path(args.results) / "points")
+    here, hosts = platform.node(), sorted(set(records["host"].dropna()))
+    if args.speed is not None:
+        speed, how = args.speed, f"speed {args.speed:g} as given"
+    elif not hosts or hosts == [here]:
+        speed, how = 1.0, f"recorded on this machine ({here})" if hosts else "no records"
+    else:
+        calibrations = {h: calibration_path(h) for h in (here, hosts[0])}
+        found = {h: json.loads(f.read_text())["seconds"] for h, f in calibrations.items() if f.exists()}
+        speed = speeds(config, found.get(here), found.get(hosts[0]))
+        missing = [str(f) for h, f in calibrations.items() if h not in found]
+        how = (f"speeds from {', '.join(str(f) for f in calibrations.values())}" if not missing
+               else f"speed 1: no calibration {', '.join(missing)} (`yielding calibrate-kernels` there)")  # fmt: skip
     overhead = job_overhead(args.results)
-    pred = predict(config, load_records(Path(args.results) / "points"), speed=args.speed)
-    pred["job_s"] = pred["seconds"] + overhead * args.speed
+    pred = predict(config, records, speed=speed)
+    factor = pred["scene"].map(speed) if isinstance(speed, dict) else speed
+    pred["job_s"] = pred["seconds"] + overhead * factor
     table = pred.groupby("scene", sort=False).agg(
         points=("job_s", "size"), from_records=("basis", lambda b: int((b != "bound").sum())),
         core_hours=("job_s", lambda s: s.sum() / 3600), longest_s=("job_s", "max"))  # fmt: skip
     print(table.to_markdown(floatfmt=".3g"))
     wall = makespan(pred["job_s"], args.cores) / 60
     print(f"\n{len(pred)} points: {pred['job_s'].sum() / 3600:.3g} core-hours, {overhead:.2g} s of start-up a job "
-          f"included (measured in {args.results}); wall time on {args.cores} cores about {wall:.3g} min")  # fmt: skip
+          f"included (measured in {args.results}); {how}")  # fmt: skip
+    print(f"wall time on {args.cores} cores about {wall:.3g} min")
+
+
+def cmd_calibrate_kernels(args) -> None:
+    import platform
+
+    from .cost import calibrate_kernels, calibration_path
+
+    out = Path(args.out) if args.out else calibration_path(platform.node())
+    seconds = calibrate_kernels()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_bytes(json.dumps({"host": platform.node(), "seconds": seconds, **provenance()}, indent=1).encode(), out)
+    print(f"{out}: " + ", ".join(f"{k} {v:.3g} s" for k, v in seconds.items()))
 
 
 def _read_config(path) -> dict:
@@ -469,8 +498,13 @@ def _output_commands(sub) -> None:
     p.add_argument("config")
     p.add_argument("--results", default="results", help="a run's results folder (its points and benchmarks)")
     p.add_argument("--cores", type=int, default=2, help="cores the wall time is given for")
-    p.add_argument("--speed", type=float, default=1.0, help="seconds here per second where the records ran")
+    p.add_argument("--speed", type=float, default=None,
+                   help="seconds here per second where the records ran (default: from both machines' "
+                   "calibrate-kernels, or 1 on the same machine)")  # fmt: skip
     p.set_defaults(func=cmd_estimate)
+    p = sub.add_parser("calibrate-kernels", help="time a fixed workload of each kernel on this machine (about 30 s)")
+    p.add_argument("--out", default="", help="JSON file (default: the cache, ~/.cache/yielding/kernels/HOST.json)")
+    p.set_defaults(func=cmd_calibrate_kernels)
 
     p = sub.add_parser("figure", help="draw one figure (PDF, PNG and the Parquet of its numbers)")
     p.add_argument("name", help="figNN_LABEL")

@@ -9,7 +9,9 @@ from T = 0. Three corrections, each a scaling law:
 - accuracy: a run stopped by its relative-error target lasts ``(rel_err_rec / rel_err)^2``
   times as long (the error of a mean falls as 1/sqrt(time));
 - size: a lattice step costs ``L^2 log L`` (an FFT pair), for the same run length;
-- machine: ``speed``, seconds here per second where the records ran.
+- machine: seconds here per second where the records ran, per kernel: the ratio of the two
+  machines' times for a fixed workload (:func:`calibrate_kernels`, cached per host by
+  ``yielding calibrate-kernels``).
 
 A predicted run longer than the scene's t_max is cut there (its wall time in proportion); a
 scene without records gets its model's bound (``estimated_seconds``), marked ``bound``.
@@ -25,7 +27,7 @@ import pandas as pd
 from .models import MODELS
 
 RECORD_COLUMNS = ("scene", "model", "T", "gdot", "sigma", "observable", "wall_s", "steps", "t_sim", "stop_reason",
-                  "target_rel_err")  # fmt: skip
+                  "target_rel_err", "host")  # fmt: skip
 
 
 def load_records(folder) -> pd.DataFrame:
@@ -93,10 +95,11 @@ def scaled_records(rows: pd.DataFrame, spec: dict) -> pd.DataFrame:
     return rows.assign(t_sim=rows["t_sim"] * accuracy, wall_s=rows["wall_s"] * accuracy * size)
 
 
-def predict(config: dict, records: pd.DataFrame, speed: float = 1.0) -> pd.DataFrame:
+def predict(config: dict, records: pd.DataFrame, speed: float | dict = 1.0) -> pd.DataFrame:
     """One row per point of ``config`` (validated): ``scene, model, T, value, seconds, t_sim, basis``.
     ``basis``: ``record`` (read off the scene's records), ``t_max`` (that, cut where the run
-    length reaches t_max) or ``bound`` (no records: the model's bound, t_sim NaN)."""
+    length reaches t_max) or ``bound`` (no records: the model's bound, t_sim NaN). ``speed``:
+    seconds here per second where the records ran, one number or one per scene."""
     from .config import scene_points
 
     out = []
@@ -105,13 +108,14 @@ def predict(config: dict, records: pd.DataFrame, speed: float = 1.0) -> pd.DataF
         rows = records[(records["scene"] == scene) & (records["model"] == spec["model"])]
         rows = scaled_records(rows, spec)
         t_max = float(spec["accuracy"]["t_max"])
+        factor = speed[scene] if isinstance(speed, dict) else speed
         for p in scene_points(config, scene):
             log_wall = _log_at(rows, p.T, p.value, module.DRIVE == "gdot", "wall_s")
             if log_wall is None:
                 seconds, t_sim, basis = module.estimated_seconds(spec["params"], spec["accuracy"]), math.nan, "bound"
             else:
                 t_sim = math.exp(_log_at(rows, p.T, p.value, module.DRIVE == "gdot", "t_sim"))
-                seconds, basis = math.exp(log_wall) * speed, "record"
+                seconds, basis = math.exp(log_wall) * factor, "record"
                 if t_sim > t_max:
                     seconds, t_sim, basis = seconds * t_max / t_sim, t_max, "t_max"
             out.append({"scene": scene, "model": spec["model"], "T": p.T, "value": p.value, "seconds": seconds,
@@ -161,3 +165,52 @@ def runtime_minutes(config: dict) -> dict[str, int]:
             margin = BOUND_MARGIN if r["basis"] == "bound" else RUNTIME_MARGIN
             minutes[p.stem] = 1 + int(margin * r["seconds"]) // 60
     return minutes
+
+
+# Fixed workloads, one per kernel a scene may run: (model, params over the schema's defaults, T,
+# drive, samples). Their seconds on two machines give the speed of one against the other.
+KERNELS = {
+    "pt_exact": ("pt", {"potential": "cuspy", "integrator": "exact", "dt": 0.05}, 0.003, 1e-3, 400000),
+    "pt_euler": ("pt", {"potential": "smooth", "dt": 0.01}, 0.003, 1e-2, 160000),
+    "hamiltonian": ("hamiltonian", {"L": 64}, 0.003, 0.6, 2400),
+    "epm": ("epm", {"L": 64}, 0.01, 1e-3, 750),
+}
+
+
+def kernel_of(spec: dict) -> str:
+    """Which of :data:`KERNELS` a scene runs."""
+    if spec["model"] == "pt":
+        return "pt_exact" if spec["params"]["integrator"] == "exact" else "pt_euler"
+    return spec["model"]
+
+
+def calibrate_kernels() -> dict[str, float]:
+    """Seconds of each workload of :data:`KERNELS` on this machine (about 2 s each; compiled
+    first, then timed)."""
+    import time
+
+    from .config import model_defaults
+
+    seconds = {}
+    for name, (model, params, T, drive, samples) in KERNELS.items():
+        make = MODELS[model].make_system
+        system = make(model_defaults(model) | params, T, drive, seed=1)
+        system.advance(2)  # compile, or load the compiled code
+        start = time.perf_counter()
+        system.advance(samples)
+        seconds[name] = time.perf_counter() - start
+    return seconds
+
+
+def calibration_path(host: str) -> Path:
+    """Where :func:`calibrate_kernels` of ``host`` is cached: ``$XDG_CACHE_HOME/yielding/kernels/HOST.json``."""
+    import os
+
+    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "yielding" / "kernels" / f"{host}.json"
+
+
+def speeds(config: dict, here: dict | None, there: dict | None) -> dict[str, float]:
+    """Each scene's seconds here per second there: the ratio of its kernel's calibrations, 1
+    where either machine's is missing."""
+    return {scene: (here[kernel_of(spec)] / there[kernel_of(spec)]) if here and there else 1.0
+            for scene, spec in config["scenes"].items()}  # fmt: skip
