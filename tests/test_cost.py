@@ -44,6 +44,14 @@ def test_along_a_power_law_the_estimate_is_the_power_law():
         assert one(scene([0], [g]), recs)["seconds"] == pytest.approx(1.0 / g, rel=1e-9)
 
 
+def test_beyond_the_records_one_slow_point_does_not_tilt_the_extension():
+    """wall = 1/gdot at 1e-3 and 1e-1, ten times that at 1e-2 (a cold compile, say): beyond 1e-1
+    the least-squares slope (-1 here) gives 1 at gdot = 1; the last segment's (-2) would give 0.1."""
+    recs = records([(0, 1e-3, 1000.0, 1e4, "t_max", 0.02), (0, 1e-2, 1000.0, 1e4, "t_max", 0.02),
+                    (0, 1e-1, 10.0, 1e3, "t_max", 0.02)])  # fmt: skip
+    assert one(scene([0], [1.0]), recs)["seconds"] == pytest.approx(1.0)
+
+
 def test_between_temperatures_the_estimate_is_linear_in_log_T_and_T0_reads_only_T0():
     recs = records([(0.001, 1e-2, 1.0, 1e3, "t_max", 0.02), (0.01, 1e-2, 10.0, 1e3, "t_max", 0.02),
                     (0, 1e-2, 77.0, 1e3, "t_max", 0.02)])  # fmt: skip

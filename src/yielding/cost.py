@@ -2,9 +2,9 @@
 
 A point's wall time and run length (``wall_s``, ``t_sim``) are read off the recorded points of
 its scene (``results/points``): at one temperature their logs are linear in log gdot (in
-sigma, for a stress-driven model) between the recorded driving values, and along the last two
-beyond them; between recorded temperatures they are linear in log T, and T = 0 is read only
-from T = 0. Three corrections, each a scaling law:
+sigma, for a stress-driven model) between the recorded driving values, and beyond them follow
+the least-squares line through them all; between recorded temperatures they are linear in
+log T, and T = 0 is read only from T = 0. Three corrections, each a scaling law:
 
 - accuracy: a run stopped by its relative-error target lasts ``(rel_err_rec / rel_err)^2``
   times as long (the error of a mean falls as 1/sqrt(time));
@@ -51,11 +51,16 @@ def no_records() -> pd.DataFrame:
 
 
 def _along(x: np.ndarray, y: np.ndarray, x0: float) -> float:
-    """y at x0 on the broken line through (x, y) (x increasing), extended along its end segments."""
+    """y at x0 on the broken line through (x, y) (x increasing); beyond its ends, from the end
+    point with the slope of the least-squares line through all points (one point that took
+    long, a cold compile say, does not tilt the extension)."""
     if len(x) == 1:
         return float(y[0])
-    k = int(np.clip(np.searchsorted(x, x0) - 1, 0, len(x) - 2))
-    return float(y[k] + (y[k + 1] - y[k]) * (x0 - x[k]) / (x[k + 1] - x[k]))
+    if x[0] <= x0 <= x[-1]:
+        return float(np.interp(x0, x, y))
+    slope = np.polyfit(x, y, 1)[0]
+    end = 0 if x0 < x[0] else -1
+    return float(y[end] + slope * (x0 - x[end]))
 
 
 def _at_temperature(rows: pd.DataFrame, value: float, log_drive: bool, column: str) -> float:
