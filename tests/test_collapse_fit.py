@@ -52,6 +52,20 @@ def test_bootstrap_errors_cover_the_truth_at_the_stated_rate():
     assert lo <= np.mean(hits) <= hi, np.mean(hits)
 
 
+def test_a_held_sigma_c_carries_its_error_into_the_exponents():
+    """sigma_c held at the truth with an error of 0.01: the replicas' sigma_c spread is that error
+    (half the central 68 % of 60 normal draws, whose own spread is about 14 %: within 40 % of
+    it, under 1 % false failures),
+    and psi's error is larger than with sigma_c held exactly (its error drawn into each
+    replica; with the draw removed the two are equal and the test fails)."""
+    curves = select(collapsing_curves(np.random.default_rng(6), n=12, **PT_LIKE))
+    held = {"sigma_c": PT_LIKE["sigma_c"], "grid": 7, "n_boot": 60, "boot_grid": 5}
+    exact, _ = fit_collapse(curves, **held)
+    spread, _ = fit_collapse(curves, sigma_c_err=0.01, **held)
+    assert exact["sigma_c_err"] == 0.0 and 0.6 * 0.01 <= spread["sigma_c_err"] <= 1.4 * 0.01
+    assert spread["psi_err"] > 1.2 * exact["psi_err"]
+
+
 def test_a_box_that_excludes_the_truth_is_flagged():
     curves = select(collapsing_curves(np.random.default_rng(4), n=12, **PT_LIKE))
     fit, _ = fit_collapse(curves, psi_range=(0.25, 0.5), **SMALL)

@@ -206,7 +206,8 @@ def cmd_fit_collapse(args) -> None:
     search = {arg: settings[k] for k, arg in COLLAPSE_SEARCH.items() if k in settings}
     theory = (args.theory_psi, args.theory_inv_alpha) if args.theory_psi else None
     if args.sigma_c_from:
-        search["sigma_c"] = float(read_parquets([args.sigma_c_from]).iloc[0]["sigma_c"])
+        fit_T0 = read_parquets([args.sigma_c_from]).iloc[0]
+        search["sigma_c"], search["sigma_c_err"] = float(fit_T0["sigma_c"]), float(fit_T0["sigma_c_boot_err"])
     result, landscape = fit_collapse(select(pd.read_parquet(args.flowcurve), **selection), theory=theory, **search)
     row = {**result, "selection": json.dumps(selection), "scene": args.scene, **provenance()}
     write_parquet(pd.DataFrame([row]), args.out)

@@ -233,10 +233,13 @@ def fit_collapse(
     seed: int = 0,
     theory: tuple[float, float] | None = None,
     sigma_c: float | None = None,
+    sigma_c_err: float = 0.0,
 ) -> tuple[dict, pd.DataFrame]:
     """Minimise S over psi in ``psi_range``, 1/alpha in ``inv_alpha_range`` and sigma_c in the
     selected points' sigma range widened by ``SIGMA_C_MARGIN`` of it on each side (sigma_c may
-    lie above every thermal point), or held at ``sigma_c`` if given: the landscape
+    lie above every thermal point), or held at ``sigma_c`` if given (each bootstrap replica
+    then holds it at a draw from N(sigma_c, sigma_c_err^2), so that its error reaches psi and
+    1/alpha): the landscape
     ``min_sigma_c S`` on a ``grid x grid`` mesh, then Nelder-Mead from its best node. A parameter
     point counts only where at least half the points lie inside another curve's range; where
     none does, the fit is refused.
@@ -259,7 +262,7 @@ def fit_collapse(
             f"1/alpha in {list(inv_alpha_range)}, sigma_c in {list(bounds[2])}"
         )
     scale = float(np.sqrt(max(1.0, S_min)))
-    boot = _bootstrap(c, bounds, n_min, scale, n_boot, boot_grid, seed)
+    boot = _bootstrap(c, bounds, n_min, scale, n_boot, boot_grid, seed, sigma_c_err if sigma_c is not None else 0.0)
     result = _record(c, best, S_min, scale, bounds, boot, sigma_c is not None)
     if theory is not None:
         sigma_c, value = _best_sigma_c(_objective(c, n_min), *theory, bounds[2])
@@ -273,13 +276,19 @@ def fit_collapse(
     return result, table
 
 
-def _bootstrap(c: Curves, bounds, n_min: int, scale: float, n_boot: int, grid: int, seed: int) -> pd.DataFrame:
+def _bootstrap(c: Curves, bounds, n_min: int, scale: float, n_boot: int, grid: int, seed: int,
+               sigma_c_err: float = 0.0) -> pd.DataFrame:  # fmt: skip
     """The global search's best (psi, 1/alpha, sigma_c, S, beta) on ``n_boot`` replicas of the
-    curves redrawn within their error bars times ``scale`` (replicas without overlap dropped)."""
+    curves redrawn within their error bars times ``scale`` (replicas without overlap dropped);
+    with ``sigma_c_err > 0`` (sigma_c held), each replica holds sigma_c at its own draw."""
     rng = np.random.default_rng(seed)
     reps = []
     for _ in range(n_boot):
-        _, p, value = _global_min(_objective(c.resampled(rng, scale), n_min), bounds, grid)
+        box = bounds
+        if sigma_c_err > 0:
+            held = bounds[2][0] + sigma_c_err * rng.standard_normal()
+            box = [bounds[0], bounds[1], (held, held)]
+        _, p, value = _global_min(_objective(c.resampled(rng, scale), n_min), box, grid)
         reps.append((*p, value))
     boot = pd.DataFrame(reps, columns=["psi", "inv_alpha", "sigma_c", "S"])
     return boot[boot["S"] < PENALTY].assign(beta=lambda b: b["psi"] / b["inv_alpha"])
