@@ -19,12 +19,14 @@ scene without records gets its model's bound (``estimated_seconds``), marked ``b
 
 import heapq
 import math
+import time
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from .models import MODELS
+from .sources import cache_home
 
 RECORD_COLUMNS = ("scene", "model", "T", "gdot", "sigma", "observable", "wall_s", "steps", "t_sim", "stop_reason",
                   "target_rel_err", "host")  # fmt: skip
@@ -192,8 +194,6 @@ def kernel_of(spec: dict) -> str:
 def calibrate_kernels() -> dict[str, float]:
     """Seconds of each workload of :data:`KERNELS` on this machine (about 2 s each; compiled
     first, then timed)."""
-    import time
-
     from .config import model_defaults
 
     seconds = {}
@@ -208,10 +208,8 @@ def calibrate_kernels() -> dict[str, float]:
 
 
 def calibration_path(host: str) -> Path:
-    """Where :func:`calibrate_kernels` of ``host`` is cached: ``$XDG_CACHE_HOME/yielding/kernels/HOST.json``."""
-    import os
-
-    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "yielding" / "kernels" / f"{host}.json"
+    """Where :func:`calibrate_kernels` of ``host`` is cached: ``cache_home()/kernels/HOST.json``."""
+    return cache_home() / "kernels" / f"{host}.json"
 
 
 def speeds(config: dict, here: dict | None, there: dict | None) -> dict[str, float]:

@@ -23,14 +23,19 @@ def digest() -> str:
     return sha.hexdigest()
 
 
+def cache_home() -> Path:
+    """Where this package caches what it measures or compiles: ``$XDG_CACHE_HOME/yielding``
+    (``~/.cache/yielding`` if unset)."""
+    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "yielding"
+
+
 @functools.cache
 def cache_folder() -> Path:
-    """``$NUMBA_CACHE_DIR``, else ``$XDG_CACHE_HOME/yielding/numba/DIGEST16`` (``~/.cache`` if
-    unset), made numba's cache folder for every function compiled from now on."""
+    """``$NUMBA_CACHE_DIR``, else ``cache_home()/numba/DIGEST16``, made numba's cache folder for
+    every function compiled from now on."""
     import numba.core.config  # here, so that reading the digest loads no compiler
 
-    home = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
-    folder = os.environ.setdefault("NUMBA_CACHE_DIR", str(home / "yielding" / "numba" / digest()[:16]))
+    folder = os.environ.setdefault("NUMBA_CACHE_DIR", str(cache_home() / "numba" / digest()[:16]))
     numba.core.config.reload_config()
     return Path(folder)
 
