@@ -3,10 +3,11 @@ steady-state run's own bookkeeping, written atomically every so many seconds of 
 
 A system's state is what its ``STATE`` names (:mod:`yielding.models.contract`; arrays that
 are views of FFT buffers are refilled in place, so the views stay views) plus its Generator's
-bit-generator state. The checkpoint is taken between chunks of :func:`yielding.steady.run_to_steady_state`,
-whose chunk sizes depend only on the samples done, so a resumed run repeats the uninterrupted
-one bit for bit. A checkpoint carries the digest of what the point was asked to compute; one
-that does not match (the point's parameters changed) is ignored, never resumed.
+bit-generator state. The checkpoint is taken between chunks of
+:func:`yielding.steady.run_to_steady_state`, whose chunk sizes depend only on the samples
+done, so a resumed run repeats the uninterrupted one bit for bit. A checkpoint carries the
+digest of what the point was asked to compute; one that does not match (the point's
+parameters changed) is ignored, never resumed.
 """
 
 import hashlib
