@@ -300,6 +300,8 @@ def cmd_estimate(args) -> None:
         missing = [str(f) for h, f in calibrations.items() if h not in found]
         how = (f"speeds from {', '.join(str(f) for f in calibrations.values())}" if not missing
                else f"speed 1: no calibration {', '.join(missing)} (`yielding calibrate-kernels` there)")  # fmt: skip
+        if len(hosts) > 1:
+            how += f"; the records come from {len(hosts)} hosts, all taken at {hosts[0]}'s speed"
     overhead = job_overhead(args.results)
     pred = predict(config, records, speed=speed)
     factor = pred["scene"].map(speed) if isinstance(speed, dict) else speed
@@ -321,7 +323,6 @@ def cmd_calibrate_kernels(args) -> None:
 
     out = Path(args.out) if args.out else calibration_path(platform.node())
     seconds = calibrate_kernels()
-    out.parent.mkdir(parents=True, exist_ok=True)
     write_bytes(json.dumps({"host": platform.node(), "seconds": seconds, **provenance()}, indent=1).encode(), out)
     print(f"{out}: " + ", ".join(f"{k} {v:.3g} s" for k, v in seconds.items()))
 
