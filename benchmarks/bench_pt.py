@@ -2,11 +2,12 @@
 
 For each potential and each combination of the two noises, per step:
 - ``kernel``: our compiled stepper (``PTSystem.run``), mechanical noise drawn in bulk;
-- ``rng_only``: drawing the same random numbers and nothing else (NumPy's SIMD eta_H
-  transform, the same Numba normal draws the kernel makes);
+- ``rng_only``: drawing the same random numbers and nothing else (the driver's jumps by
+  NumPy's SIMD transforms, the same Numba normal draws the kernel makes);
 - ``numpy_loop``: a plain Python loop of the same model on NumPy scalars.
 ``kernel / rng_only`` near 1 means the step costs little beyond its random numbers; the T = 0
-and a = 0 rows show what a disabled effect costs (compare them with the row that has it).
+and a = 0 rows show what a disabled effect costs (compare them with the row that has it), and
+the a = 1 rows of both noise laws what the stable law's draws cost against eta_H's.
 
     python benchmarks/bench_pt.py [--steps 4000000] [--out results/benchmarks/bench_pt.parquet]
 """
@@ -21,7 +22,7 @@ import pandas as pd
 from yielding.config import model_defaults
 from yielding.io import write_parquet
 from yielding.models.pt import PTSystem, minus_dV
-from yielding.noise import fill_eta_h
+from yielding.noise import sample_stable
 from yielding.sources import njit
 
 
@@ -51,7 +52,9 @@ def numpy_loop(params, T, gdot, n, rng):
         f = float(minus_dV(x, params["potential"], params["omega"]))
         acc -= f
         x += dt * (f + k0 * (w - x)) + (amp_t * rng.standard_normal() if T > 0 else 0.0)
-        if a > 0:
+        if a > 0 and params["noise_law"] == "stable":
+            w += sample_stable(rng, 1, H)[0] * amp_m
+        elif a > 0:
             r = 2.0 * rng.random() - 1.0
             w += math.copysign(1.0, r) * (1.0 / (abs(r) ** H + eps) - 1.0) * amp_m
         w += b * gdot * dt
@@ -61,9 +64,10 @@ def numpy_loop(params, T, gdot, n, rng):
 def draw_only(rng, params, T, n):
     """The random numbers of n steps, drawn as the kernel draws them, and nothing else."""
     if params["a"] > 0:
-        buf, work = np.empty(32768), np.empty(32768)
+        system = PTSystem(params, T, 1e-3, rng)
+        buf, work = np.empty(32768), np.empty((2, 32768))
         for _ in range(n // 32768):
-            fill_eta_h(rng, buf, params["H"], params["eps"], work)
+            system.draw_jumps(buf, work)
     if T > 0:
         _normals(rng, n)
 
@@ -92,9 +96,11 @@ def main():
     _normals(np.random.default_rng(2), 10)  # compile
     rows = []
     for potential in ("cuspy", "smooth", "omega"):
-        for T, a in ((0.0, 0.0), (0.01, 0.0), (0.0, 1.0), (0.01, 1.0)):
-            params = {**defaults, "potential": potential, "a": a}
-            rows.append({"potential": potential, "T": T, "a": a, **measure(params, T, gdot, n, spb, args.loop_steps)})
+        for T, a, law in ((0.0, 0.0, "stable"), (0.01, 0.0, "stable"), (0.0, 1.0, "stable"), (0.01, 1.0, "stable"),
+                          (0.01, 1.0, "eta_h")):  # fmt: skip
+            params = {**defaults, "potential": potential, "a": a, "noise_law": law}
+            rows.append({"potential": potential, "T": T, "a": a, "noise_law": law if a > 0 else "",
+                         **measure(params, T, gdot, n, spb, args.loop_steps)})  # fmt: skip
     table = pd.DataFrame(rows)
     base = table[(table["T"] == 0) & (table["a"] == 0)].set_index("potential")["kernel_ns"]
     table["kernel_over_deterministic"] = table["kernel_ns"] / table["potential"].map(base)

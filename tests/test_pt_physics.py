@@ -8,7 +8,7 @@ import pytest
 from scipy import integrate, special, stats
 
 from yielding.models import pt
-from yielding.noise import fill_eta_h
+from yielding.noise import fill_eta_h, fill_stable
 
 
 def boltzmann_chi2(x, params, w, T, edges):
@@ -101,10 +101,13 @@ def test_both_stress_estimators_agree(pt_params):
     assert abs(diff.mean()) < 4 * diff.std() / np.sqrt(len(diff)) + 1e-4
 
 
-@pytest.mark.parametrize(("T", "a"), [(0.0, 0.0), (0.0, 1.0), (0.01, 0.0), (0.01, 1.0)])
-def test_disabled_effects_draw_nothing(pt_params, T, a):
+@pytest.mark.parametrize(
+    ("T", "a", "law"),
+    [(0.0, 0.0, "stable"), (0.0, 1.0, "stable"), (0.01, 0.0, "stable"), (0.01, 1.0, "stable"), (0.01, 1.0, "eta_h")],
+)
+def test_disabled_effects_draw_nothing(pt_params, T, a, law):
     """The stream advances by exactly the draws the enabled effects need, nothing more."""
-    params = {**pt_params, "a": a}
+    params = {**pt_params, "a": a, "noise_law": law}
     n_blocks, spb = 7, 5000  # 35000 steps: more than one chunk of mechanical noise
     rng = np.random.default_rng(3)
     pt.PTSystem(params, T, 1e-2, rng).run(n_blocks, spb)
@@ -113,7 +116,9 @@ def test_disabled_effects_draw_nothing(pt_params, T, a):
     per_call = min(max(1, pt.CHUNK_STEPS // spb), n_blocks) * spb
     for first in range(0, steps, per_call):
         size = min(per_call, steps - first)
-        if a > 0:
+        if a > 0 and law == "stable":
+            fill_stable(ref, np.empty(size), params["H"], np.empty((2, size)))
+        elif a > 0:
             fill_eta_h(ref, np.empty(size), params["H"], params["eps"], np.empty(size))
         if T > 0:
             ref.standard_normal(size)

@@ -21,7 +21,7 @@ from yielding.disorder import widths
 from yielding.models import epm, pt
 from yielding.models import hamiltonian as hm
 from yielding.models.epm import activation
-from yielding.noise import fill_eta_h
+from yielding.noise import fill_eta_h, fill_stable
 from yielding.steady import run_to_steady_state
 
 pytestmark = pytest.mark.filterwarnings("error")  # an overflow/underflow/invalid warning fails the test
@@ -234,18 +234,26 @@ def test_epm_activated_flow_at_a_tiny_strain_rate():
 
 
 class ScriptedUniforms:
-    """Stands in for the generator in ``fill_eta_h``: a real uniform stream, with chosen
-    values at chosen draws (an index into the whole stream)."""
+    """Stands in for the generator in the jump samplers: real uniform and exponential
+    streams, with chosen values at chosen draws (an index into each whole stream)."""
 
-    def __init__(self, seed: int, fixed: dict[int, float]):
-        self.rng, self.fixed, self.count = np.random.default_rng(seed), fixed, 0
+    def __init__(self, seed: int, fixed: dict[int, float], fixed_exponential: dict[int, float] | None = None):
+        self.rng, self.count = np.random.default_rng(seed), {"random": 0, "standard_exponential": 0}
+        self.fixed = {"random": fixed, "standard_exponential": fixed_exponential or {}}
+
+    def _draw(self, name, out):
+        getattr(self.rng, name)(out=out)
+        first = self.count[name]
+        for k, value in self.fixed[name].items():
+            if first <= k < first + out.size:
+                out[k - first] = value
+        self.count[name] += out.size
 
     def random(self, out):
-        self.rng.random(out=out)
-        for k, value in self.fixed.items():
-            if self.count <= k < self.count + out.size:
-                out[k - self.count] = value
-        self.count += out.size
+        self._draw("random", out)
+
+    def standard_exponential(self, out):
+        self._draw("standard_exponential", out)
 
 
 TINY = 2.0**-53  # the spacing of NumPy's uniforms
@@ -266,12 +274,29 @@ def test_eta_h_at_the_extreme_uniforms(eps):
     assert out[2] < 0 < out[4] and abs(out[2]) == abs(out[4])
 
 
+@pytest.mark.parametrize("H", [0.51, 2 / 3, 0.99])
+def test_stable_jumps_at_the_extreme_draws(H):
+    """Stable: V at the ends of [-pi/2, pi/2) and W = 0 or huge give finite jumps without a
+    NumPy warning; W = 0 gives exactly 0, V = -pi/2 the largest (cos(-pi/2) = 6e-17 in
+    float64): 2e8, 9e10 and 2e16 at H = 0.51, 2/3, 0.99, far beyond what a run meets
+    (P(|X| > 1e8) = 1e-12 at H = 2/3) and far inside float64's range."""
+    uniforms = (0.0, TINY, 0.5, 1.0 - TINY, 0.3, 0.7)
+    exponentials = (1.0, 1.0, 1.0, 1.0, 0.0, 745.0)
+    out, work = np.empty(len(uniforms)), np.empty((2, len(uniforms)))
+    with strict():
+        fill_stable(ScriptedUniforms(0, dict(enumerate(uniforms)), dict(enumerate(exponentials))), out, H, work)
+    assert np.all(np.isfinite(out))
+    assert out[2] == 0.0 and out[4] == 0.0
+    assert out[0] < out[1] < 0 < out[3] and out[1] == -out[3]  # V = -pi/2 has no mirror in [-pi/2, pi/2)
+    assert 1e8 < np.abs(out).max() < 1e17
+
+
 def test_pt_survives_the_largest_kicks_with_exact_bookkeeping():
     """Stable: with eps = 1e-12, uniforms at their extremes throw the driver 2e9 periods ahead
     (R = 0) and 6e7 back (R = 2^-52); the state stays finite, the fraction u stays in [0, 1),
     x + d = n + u + d tracks the driver w (summed independently) to the rounding of the
     largest |d|, and the particle settles back to |d| = O(1) after each kick."""
-    params = pt_params(eps=1e-12, a=1.0)
+    params = pt_params(eps=1e-12, a=1.0, noise_law="eta_h")
     gdot, spb, blocks = 1e-2, 500, 40
     fixed = {100: 0.5, 200: 0.0, 300: 1.0 - TINY, 10_000: 0.5 - TINY}
     system = pt.PTSystem(params, 0.0, gdot, ScriptedUniforms(2, fixed))

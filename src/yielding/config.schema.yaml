@@ -128,12 +128,16 @@ $defs:
         exclusiveMaximum: 1
         default: 0.6666666666666666
         description: Hurst exponent of the mechanical noise
+      noise_law:
+        enum: [stable, eta_h]
+        default: stable
+        description: "the driver's jump per step: stable: the symmetric 1/H-stable law with eta_H's tail, whose sums keep their law (the dt -> 0 limit); eta_h: the paper's eta_H each step, whose results drift with dt, about as dt^(1/3)"
       eps:
         type: number
         exclusiveMinimum: 0
         maximum: 0.1
         default: 1.0e-9
-        description: cut-off of the heavy tail, |eta_H| <= 1/eps - 1
+        description: "noise_law eta_h: cut-off of the heavy tail, |eta_H| <= 1/eps - 1"
       dt:
         type: number
         exclusiveMinimum: 0

@@ -7,6 +7,7 @@ exact stream in compiled code and advances the generator's state in place, so
 ``rng.bit_generator.state`` is a complete checkpoint of the noise.
 """
 
+import math
 import zlib
 
 import numpy as np
@@ -49,6 +50,51 @@ def sample_eta_h(rng: np.random.Generator, n: int, H: float, eps: float) -> np.n
     """``n`` draws of ``eta_H`` by the models' own sampler."""
     out = np.empty(n)
     fill_eta_h(rng, out, H, eps, np.empty(n))
+    return out
+
+
+def stable_scale(H: float) -> float:
+    """The scale ``c`` of the symmetric stable law of index ``alpha = 1/H`` whose tail is
+    eta_H's, ``P(|X| > y) ~ y^(-alpha)``: ``c = C_alpha^(-1/alpha)`` with
+    ``C_alpha = 2 Gamma(alpha) sin(pi alpha / 2) / pi`` (Samorodnitsky-Taqqu, Property 1.2.15)."""
+    alpha = 1.0 / H
+    return (2.0 * math.gamma(alpha) * math.sin(math.pi * alpha / 2) / math.pi) ** (-H)
+
+
+def fill_stable(rng: np.random.Generator, out: np.ndarray, H: float, work: np.ndarray) -> None:
+    """Fill ``out`` with symmetric stable draws of index ``alpha = 1/H`` (1/2 < H < 1) and
+    eta_H's tail (:func:`stable_scale`); ``work``: scratch of shape ``(2, >= out.size)``.
+
+    Chambers-Mallows-Stuck, with V uniform on [-pi/2, pi/2) and W exponential of mean 1:
+
+        X = c sin(alpha V) / cos(V)^(1/alpha) [cos((1 - alpha) V) / W]^((1 - alpha)/alpha)
+
+    A sum of n draws is n^H times a draw of the same law, so the driver's jumps over a strain
+    interval have one law whatever the step: the dt -> 0 limit of n^(-H) times a sum of n eta_H.
+    """
+    alpha = 1.0 / H
+    w, c = work[0, : out.size], work[1, : out.size]
+    rng.random(out=out)
+    np.subtract(out, 0.5, out=out)
+    np.multiply(out, math.pi, out=out)  # V; cos(V) >= cos(-pi/2) = 6e-17 > 0 in float64
+    rng.standard_exponential(out=w)  # W; W = 0 gives X = 0, with no division by it
+    np.multiply(out, 1.0 - alpha, out=c)
+    np.cos(c, out=c)  # > 0 for alpha < 2
+    np.divide(w, c, out=c)
+    np.power(c, alpha - 1.0, out=c)  # [W / cos((1 - alpha) V)]^(alpha - 1)
+    np.cos(out, out=w)
+    np.divide(c, w, out=c)
+    np.power(c, H, out=c)
+    np.multiply(out, alpha, out=out)
+    np.sin(out, out=out)
+    np.multiply(out, c, out=out)
+    np.multiply(out, stable_scale(H), out=out)
+
+
+def sample_stable(rng: np.random.Generator, n: int, H: float) -> np.ndarray:
+    """``n`` draws of :func:`fill_stable`'s law."""
+    out = np.empty(n)
+    fill_stable(rng, out, H, np.empty((2, n)))
     return out
 
 

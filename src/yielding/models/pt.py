@@ -1,23 +1,27 @@
 """Prandtl-Tomlinson particle with heavy-tailed mechanical noise and thermal noise.
 
     dx/dt = -V'(x) + k0 (w - x) + sqrt(T) eta_0,    <eta_0(t) eta_0(t')> = 2 delta(t - t')
-    dw    = b gdot dt + a (gdot dt)^H eta_H,          eta_H = S (1/(R^H + eps) - 1)
+    dw    = b gdot dt + a (gdot dt)^H X,              X: the driver's jump law (noise_law)
     sigma = k0 <w - x>                                (time average in steady state)
 
 One Euler-Maruyama step of length dt:
 
     x <- x + dt [-V'(x) + k0 (w - x)] + sqrt(2 T dt) N(0, 1)
-    w <- w + b gdot dt + a (gdot dt)^H eta_H
+    w <- w + b gdot dt + a (gdot dt)^H X
 
 The cuspy potential may instead be stepped exactly inside each parabola (``integrator:
 exact``, :func:`_run_exact` and :mod:`.ou_cell`), with a step that may grow with the rate as
 ``dt gdot^(-dt_rate_exponent)``.
 
-The paper writes the mechanical noise as a rate, dw/dt = b gdot + a gdot^H eta_H; taken
-literally its effect over a given strain would depend on dt. Written as an increment over
-the strain gdot dt, n steps add up to a (n gdot dt)^H times a variable of the same law (a
-stable law of index 1/H in the tail), so the noise felt over a strain interval does not
-depend on dt.
+The paper writes the mechanical noise as a rate, dw/dt = b gdot + a gdot^H eta_H with
+eta_H = S (1/(R^H + eps) - 1); taken literally its effect over a given strain would depend
+on dt. Written as an increment over the strain gdot dt, it is a Levy flight: a sum of n
+eta_H tends to n^H times the symmetric stable law of index 1/H with eta_H's tail
+(:func:`yielding.noise.fill_stable`), but slowly, with corrections of relative order
+n^(1 - 2H) = n^(-1/3) from eta_H's bulk, so results drawn with eta_H each step
+(``noise_law: eta_h``) drift with dt, about as dt^(1/3). The default draws X from that stable law
+(``noise_law: stable``), whose sums keep their law: the noise felt over a strain interval
+is the dt -> 0 limit of the paper's at any dt.
 
 Potentials have period 1 (``c_omega`` makes the generic one zero-mean over a period):
 
@@ -47,7 +51,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..errors import NonFiniteState
-from ..noise import fill_eta_h, stream
+from ..noise import fill_eta_h, fill_stable, stream
 from ..sources import njit
 from . import ou_cell
 from .contract import STARTUP_SECONDS, SystemBase
@@ -332,6 +336,7 @@ class PTSystem(SystemBase):
                        omega_prefactor(omega), self.T, float(params["edge_dt"]))  # fmt: skip
         self.H = H
         self.eps = float(params["eps"])
+        self.noise_law = params["noise_law"]
         self.thermal = self.T > 0.0
         self.mechanical = a > 0.0 and gdot > 0.0
         exact = params["integrator"] == "exact"
@@ -359,12 +364,12 @@ class PTSystem(SystemBase):
         per_call = min(max(1, CHUNK_STEPS // steps_per_block), n_blocks) if self.mechanical else n_blocks
         if self.mechanical:
             eta = np.empty(per_call * steps_per_block)
-            work = np.empty_like(eta)
+            work = np.empty((2, eta.size))
         for first in range(0, n_blocks, per_call):
             last = min(first + per_call, n_blocks)
             if self.mechanical:
                 size = (last - first) * steps_per_block
-                fill_eta_h(self.rng, eta[:size], self.H, self.eps, work[:size])
+                self.draw_jumps(eta[:size], work)
             bad = self._kernel(
                 self._state,
                 self._period,
@@ -382,6 +387,13 @@ class PTSystem(SystemBase):
                 )
         self.steps += n_blocks * steps_per_block
         return out
+
+    def draw_jumps(self, out: np.ndarray, work: np.ndarray) -> None:
+        """The driver's noise for ``out.size`` steps, by ``noise_law`` (``work``: ``(2, >= out.size)``)."""
+        if self.noise_law == "stable":
+            fill_stable(self.rng, out, self.H, work)
+        else:
+            fill_eta_h(self.rng, out, self.H, self.eps, work[0, : out.size])
 
     def advance(self, n_samples: int) -> np.ndarray:
         """``n_samples`` consecutive means of ``b gdot + V'(x)``, each over ``sample_steps`` steps."""
@@ -416,6 +428,8 @@ def check_params(params: dict) -> list[tuple[str, object, str]]:
                 f"must be < max(-V'') = {max_neg:.6g} for {params['potential']}, or no sigma_c > 0 exists",
             )
         )
+    if params["noise_law"] == "stable" and params["a"] > 0 and not params["H"] > 0.5:
+        problems.append(("H", params["H"], "must be > 1/2 for noise_law stable: no stable law has index 1/H > 2"))
     if params["dt_rate_exponent"] and params["integrator"] != "exact":
         problems.append(
             ("dt_rate_exponent", params["dt_rate_exponent"], "needs integrator: exact (Euler's dt is bounded)")
