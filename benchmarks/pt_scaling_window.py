@@ -7,7 +7,10 @@ the T = 0 points at the rates asked for and the T = 0 fit's sigma_c and beta ove
 pipeline's fit, range rule included), against the theory's beta.
 
     python benchmarks/pt_scaling_window.py [--potential cuspy] [--a 1 3 10] [--k0 0.5]
-        [--gdot 1e-3 3e-3 1e-2 3e-2 1e-1] [--rel-err 1e-3] [--t-max 1e7] [--jobs 2]
+        [--gdot 1e-3 3e-3 1e-2 3e-2 1e-1] [--dt 0.01] [--noise-law stable] [--exact]
+        [--rel-err 1e-3] [--t-max 1e7] [--jobs 2]
+
+--exact runs the cuspy potential with the default scene's exact steps (dt = 0.05 gdot^(-1/3)).
 """
 
 import argparse
@@ -26,8 +29,11 @@ THEORY_BETA = {"cuspy": 1.5, "smooth": 2.0, "omega": 11 / 6}
 
 
 def run(task):
-    potential, a, k0, gdot, rel_err, t_max = task
-    params = model_defaults("pt") | {"potential": potential, "a": a, "b": 1.0, "k0": k0, "eps": 1e-9, "dt": 0.01}
+    potential, a, k0, gdot, rel_err, t_max, dt, law, exact = task
+    params = model_defaults("pt") | {"potential": potential, "a": a, "b": 1.0, "k0": k0, "eps": 1e-9, "dt": dt,
+                                     "noise_law": law}  # fmt: skip
+    if exact:
+        params |= {"integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3}
     cpu = time.process_time()
     res = run_to_steady_state(pt.make_system(params, 0.0, gdot, 1), accuracy(rel_err=rel_err, t_max=t_max))
     return {"a": a, "k0": k0, "T": 0.0, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
@@ -40,11 +46,15 @@ def main():
     ap.add_argument("--a", type=float, nargs="+", default=[1.0, 3.0, 10.0])
     ap.add_argument("--k0", type=float, nargs="+", default=[0.5])
     ap.add_argument("--gdot", type=float, nargs="+", default=[1e-3, 3e-3, 1e-2, 3e-2, 1e-1])
+    ap.add_argument("--dt", type=float, default=0.01)
+    ap.add_argument("--noise-law", default="stable", choices=["stable", "eta_h"])
+    ap.add_argument("--exact", action="store_true")
     ap.add_argument("--rel-err", type=float, default=1e-3)
     ap.add_argument("--t-max", type=float, default=1e7)
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    tasks = [(args.potential, a, k0, g, args.rel_err, args.t_max) for a in args.a for k0 in args.k0 for g in args.gdot]
+    tasks = [(args.potential, a, k0, g, args.rel_err, args.t_max, args.dt, args.noise_law, args.exact)
+             for a in args.a for k0 in args.k0 for g in args.gdot]  # fmt: skip
     with ProcessPoolExecutor(args.jobs) as pool:
         points = pd.DataFrame(pool.map(run, tasks))
     print(points.drop(columns=["T", "observable"]).to_markdown(index=False, floatfmt=".5g"))

@@ -4,7 +4,7 @@ results: results
 scenes:
   pt_cuspy:
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, integrator: exact, dt: 0.05,
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, integrator: exact, dt: 0.05,
              dt_rate_exponent: 0.3333333333333333}
     temperatures: [0, 0.003, 0.01]
     gdot: {logspace: [-2, -1, 4]}
@@ -13,7 +13,7 @@ scenes:
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}
   pt_smooth:
     model: pt
-    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
+    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, dt: 0.02}
     temperatures: [0, 0.01]
     gdot: {logspace: [-2, -1, 4]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
@@ -22,7 +22,7 @@ scenes:
               paper: {sigma_c: 0.319, master_curve: {C: 0.18, C_prime: 4.5, kappa: 0.4}}}
   pt_omega:
     model: pt
-    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.02}
+    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, dt: 0.02}
     temperatures: [0, 0.01]
     gdot: {logspace: [-2, -1, 4]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}

@@ -63,7 +63,7 @@ scenes:
     theory: {psi: 1.0, inv_alpha: 0.6666666666666666, paper: {sigma_c: 0.8095}}
   pt_cuspy:  # Fig. 6: PT, cuspy potential, H = 2/3
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, integrator: exact, dt: 0.05,
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, integrator: exact, dt: 0.05,
              dt_rate_exponent: 0.3333333333333333}
     temperatures: [0, 0.0001, 0.0003, 0.001, 0.003]
     gdot: {logspace: [-4, -1, 7]}
@@ -73,19 +73,20 @@ scenes:
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}
   pt_smooth:  # Fig. 7: PT, smooth potential, H = 2/3
     model: pt
-    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
+    # the stable jump law (the default) makes sigma independent of dt up to 0.1 (Measurements)
+    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, dt: 0.1}
     temperatures: [0, 0.003, 0.01, 0.03, 0.1]
-    gdot: {logspace: [-2.5, -0.5, 5]}
-    accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 3.0e+6}
+    gdot: {logspace: [-3, -0.5, 6]}
+    accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 1.0e+7}
     seed: 7
     theory: {psi: 1.3333333333333333, inv_alpha: 0.6666666666666666,
               paper: {sigma_c: 0.319, master_curve: {C: 0.18, C_prime: 4.5, kappa: 0.4}}}
   pt_omega:  # Fig. 11: PT, generic potential with omega = 3/2
     model: pt
-    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-9, dt: 0.01}
+    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, dt: 0.1}
     temperatures: [0, 0.003, 0.01, 0.03, 0.1]
-    gdot: {logspace: [-2.5, -0.5, 5]}
-    accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 2.0e+6}
+    gdot: {logspace: [-3, -0.5, 6]}
+    accuracy: {rel_err: 0.02, abs_err: 0.004, t_max: 1.0e+7}
     seed: 11
     theory: {psi: 1.1, inv_alpha: 0.6, paper: {sigma_c: 0.34}}
   pt_tau:  # Fig. 10: T = 0, a = 0 trajectories, slow and fast drive

@@ -61,7 +61,7 @@ scenes:
     theory: {psi: 1.0, inv_alpha: 0.6666666666666666, paper: {sigma_c: 0.8095}}
   pt_cuspy:
     model: pt
-    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, integrator: exact, dt: 0.02,
+    params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, integrator: exact, dt: 0.02,
              dt_rate_exponent: 0.3333333333333333}
     temperatures: [0, 0.00003, 0.0001, 0.0003, 0.001, 0.003]
     gdot: {logspace: [-6, -1, 16]}
@@ -71,7 +71,7 @@ scenes:
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}
   pt_smooth:
     model: pt
-    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
+    params: {potential: smooth, k0: 0.5, a: 1.0, b: 1.0, dt: 0.05}
     temperatures: [0, 0.001, 0.003, 0.01, 0.03, 0.1]
     gdot: {logspace: [-4, 0, 13]}
     accuracy: {rel_err: 0.005, abs_err: 0.001, t_max: 1.0e+10}
@@ -81,7 +81,7 @@ scenes:
               paper: {sigma_c: 0.319, master_curve: {C: 0.18, C_prime: 4.5, kappa: 0.4}}}
   pt_omega:
     model: pt
-    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, eps: 1.0e-12, dt: 0.005}
+    params: {potential: omega, omega: 1.5, k0: 0.5, a: 1.0, b: 1.0, dt: 0.05}
     temperatures: [0, 0.001, 0.003, 0.01, 0.03, 0.1]
     gdot: {logspace: [-4, 0, 13]}
     accuracy: {rel_err: 0.005, abs_err: 0.001, t_max: 1.0e+10}

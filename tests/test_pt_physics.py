@@ -7,8 +7,10 @@ import numpy as np
 import pytest
 from scipy import integrate, special, stats
 
+from yielding.config import accuracy
 from yielding.models import pt
 from yielding.noise import fill_eta_h, fill_stable
+from yielding.steady import run_to_steady_state
 
 
 def boltzmann_chi2(x, params, w, T, edges):
@@ -159,3 +161,24 @@ def test_generic_force_has_zero_mean_and_its_exponent(omega):
 def test_smooth_force_is_the_sine():
     grid = np.linspace(0.0, 1.0, 10001)[:-1]
     np.testing.assert_allclose([pt._force(v, pt.SMOOTH, 0.0, 0.0) for v in grid], np.sin(2 * np.pi * grid), atol=1e-15)
+
+
+def test_the_stable_jump_law_makes_sigma_independent_of_dt(pt_params):
+    """The default jump law keeps its law under sums, so the flow curve does not move with
+    dt: smooth potential, T = 0, gdot = 0.1, dt = 0.02 and 0.2 agree within 4 combined
+    standard errors (false failure below 1e-4 with honest errors). The paper's eta_H drawn
+    each step, run the same way, moves by about 0.05 (15 errors): the test sees a drift of
+    that kind. Measured with rel_err 0.008: 0.3282 and 0.3313 (stable), 0.3684 and 0.4161
+    (eta_h)."""
+
+    def sigma(law, dt):
+        params = {**pt_params, "potential": "smooth", "dt": dt, "noise_law": law}
+        res = run_to_steady_state(pt.make_system(params, 0.0, 0.1, 1), accuracy(rel_err=0.01, t_max=1e8))
+        return res.mean, res.stderr
+
+    def z(law):
+        (m1, e1), (m2, e2) = sigma(law, 0.02), sigma(law, 0.2)
+        return (m2 - m1) / math.hypot(e1, e2)
+
+    assert abs(z("stable")) < 4.0
+    assert z("eta_h") > 6.0
