@@ -148,7 +148,7 @@ figures:
     inv_alpha: 0.5
     caption: "Fig. 6: PT, cuspy potential, H = 2/3; collapse with omega = 1: psi = 3/4, 1/alpha = 1/2"
     claim: "a very good collapse with psi = 3/4, 1/alpha = 1/2 (omega = 1, beta = 3/2)"
-    deviation: "sigma_c is 0.574 (the paper's a, b and dt are not given); at T = 0.003 the slowest points approach the washboard's floor at 0.5"
+    deviation: "sigma_c is 0.564 (the paper's a, b and dt are not given); the T = 0 curve is flat below gdot = 1e-3 and rises with the drift b gdot above, outside the theory's regime (beta 1.13)"
   fig07_1pla2:
     kind: flow_collapse
     scenes: [pt_smooth]
@@ -156,7 +156,7 @@ figures:
     inv_alpha: 0.6666666666666666
     caption: "Fig. 7: PT, smooth potential, H = 2/3; collapse with omega = 2: psi = 4/3, 1/alpha = 2/3"
     claim: "a very good collapse with psi = 4/3, 1/alpha = 2/3 (omega = 2, beta = 2)"
-    deviation: "as Fig. 6: outside the scaling regime at the default rates"
+    deviation: "as Fig. 6: the drift b gdot, not the noise, sets sigma - sigma_c at the default rates"
   fig10_pt_tau:
     kind: trajectory
     scenes: [pt_tau]
@@ -171,7 +171,7 @@ figures:
     inv_alpha: 0.6
     caption: "Fig. 11: PT, generic potential omega = 3/2, H = 2/3; collapse with psi = 11/10, 1/alpha = 3/5"
     claim: "a good collapse with psi = 11/10, 1/alpha = 3/5 (omega = 3/2)"
-    deviation: "as Fig. 6: outside the scaling regime at the default rates"
+    deviation: "as Fig. 6: the drift b gdot, not the noise, sets sigma - sigma_c at the default rates"
   fig08_JS_form:
     kind: js_form
     scenes: [ham_smooth]
