@@ -157,6 +157,10 @@ OTHER = {
     "figure of no scenes": ((("figures", "fig06_1pla1", "scenes"), []), ["fig06_1pla1.scenes = []", "at least 1"]),
     "bad scene name": ((("scenes", "2pt"), CI["scenes"]["pt_cuspy"]), ["'2pt' does not match"]),
     "a mapping where params belong": ((("scenes", "pt_cuspy", "params"), [1.0]), ["pt_cuspy.params", "a mapping"]),
+    "stable jumps with H <= 1/2": (
+        (("scenes", "pt_cuspy", "params", "H"), 0.4),
+        ["pt_cuspy.params.H = 0.4", "must be > 1/2 for noise_law stable"],
+    ),
     "exponent in YAML 1.1 spelling in params": (
         (("scenes", "pt_cuspy", "params", "eps"), "1e-9"),
         ["params.eps = '1e-9'", "decimal point", "in (0, 0.1]"],

@@ -469,11 +469,13 @@ def trajectory(
     return {"t": t, "strain": params["b"] * gdot * t, "x": x, "w": x + out["d"], "sigma": params["k0"] * out["d"]}
 
 
-# Nanoseconds per step, rounded up from the slowest case (T > 0, a > 0) of each potential in
-# the README's speed table (`python benchmarks/bench_pt.py`); the exact stepper's Euler steps
-# at a cusp cost about what the Euler code's do.
-NS_PER_STEP = {"cuspy": 15.0, "smooth": 35.0, "omega": 60.0}
-NS_PER_EXACT_STEP = 150.0
+# Nanoseconds per step, rounded up from the slowest case (T > 0, a > 0, the stable jump law)
+# of each potential in the speed table of the docs' Measurements (`python
+# benchmarks/bench_pt.py`); the exact stepper's (170 ns at T = 0.01, gdot = 1e-3, dt = 0.05,
+# measured beside it) with a margin, its Euler steps at a cusp costing about what the Euler
+# code's do.
+NS_PER_STEP = {"cuspy": 100.0, "smooth": 140.0, "omega": 160.0}
+NS_PER_EXACT_STEP = 250.0
 
 
 def estimated_seconds(params: dict, accuracy: dict) -> float:
