@@ -3,8 +3,9 @@ amplitude a (at b = 1) and the spring k0 vary.
 
 Only a / b^H matters (the rate axis rescales by b), and a larger a moves the drift crossover
 to higher rates but shrinks sigma - sigma_c at a given rate. For each (a, k0) the table gives
-the T = 0 points at the rates asked for and the T = 0 fit's sigma_c and beta over them (the
-pipeline's fit, range rule included), against the theory's beta.
+the T = 0 points at the rates asked for, each also less the driver's drift b gdot (sigma =
+b gdot + <V'(x)>: what is left is the mean pinning force), and the T = 0 fit's sigma_c and
+beta over them (the pipeline's fit, range rule included), against the theory's beta.
 
     python benchmarks/pt_scaling_window.py [--potential cuspy] [--a 1 3 10] [--k0 0.5]
         [--gdot 1e-3 3e-3 1e-2 3e-2 1e-1] [--dt 0.01] [--noise-law stable] [--exact]
@@ -37,7 +38,8 @@ def run(task):
     cpu = time.process_time()
     res = run_to_steady_state(pt.make_system(params, 0.0, gdot, 1), accuracy(rel_err=rel_err, t_max=t_max))
     return {"a": a, "k0": k0, "T": 0.0, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
-            "observable": "sigma", "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
+            "sigma_minus_drift": res.mean - params["b"] * gdot, "observable": "sigma",
+            "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
 
 
 def main():
