@@ -75,8 +75,8 @@ def test_stable_tail_is_eta_h_s(H):
 def test_sums_of_stable_draws_keep_their_law_and_sums_of_eta_h_do_not():
     """What makes the default dt-free: the sum of 8 draws over 8^H has the law of one draw
     (two-sample KS, p > 1e-3: false failure 1e-3). The paper's eta_H drawn per step fails the
-    same test (its sums' median is 0.62 times the limit's, and their shape differs): the test has the
-    power to see it."""
+    same test (its sums' median is 0.62 times the limit's, and their shape differs): the test
+    has the power to see it."""
     H, n, m = 2 / 3, 100_000, 8
     rng = np.random.default_rng(7)
     one = sample_stable(rng, n, H)
