@@ -51,7 +51,7 @@ def test_stable_draws_follow_scipy_s_stable_law():
     """The jump law (noise_law: stable) against scipy's independent implementation of the
     symmetric stable law of index 1/H at the scale stable_scale(H): the fraction below each
     of seven points within 4 binomial standard errors (false failure about 4e-4); a scale
-    off by 5 % moves the fractions by 30 standard errors or more."""
+    off by 5 % moves the fractions at y = +-3 by 18 standard errors."""
     H, n = 2 / 3, 400_000
     x = sample_stable(np.random.default_rng(5), n, H)
     points = np.array([-20.0, -3.0, -1.0, 0.3, 1.0, 3.0, 20.0])

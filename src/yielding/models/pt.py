@@ -19,9 +19,9 @@ on dt. Written as an increment over the strain gdot dt, it is a Levy flight: a s
 eta_H tends to n^H times the symmetric stable law of index 1/H with eta_H's tail
 (:func:`yielding.noise.fill_stable`), but slowly, with corrections of relative order
 n^(1 - 2H) = n^(-1/3) from eta_H's bulk, so results drawn with eta_H each step
-(``noise_law: eta_h``) drift with dt, about as dt^(1/3). The default draws X from that stable law
-(``noise_law: stable``), whose sums keep their law: the noise felt over a strain interval
-is the dt -> 0 limit of the paper's at any dt.
+(``noise_law: eta_h``) drift with dt, about as dt^(1/3). The default draws X from that
+stable law (``noise_law: stable``), whose sums keep their law: the noise felt over a strain
+interval is the dt -> 0 limit of the paper's at any dt.
 
 Potentials have period 1 (``c_omega`` makes the generic one zero-mean over a period):
 
