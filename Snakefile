@@ -1,7 +1,8 @@
 # Reproduction of Ferrero, Kolton & Jagla, "The yielding of amorphous solids at finite
 # temperatures": one job per simulation point, then flow curves, fits and figures.
 # Targets: `snakemake --cores 2` (every figure), or one figure by its file,
-# e.g. `snakemake --cores 2 results/figures/fig06_1pla1.pdf`.
+# e.g. `snakemake --cores 2 results/figures/fig06_1pla1.pdf`; `snakemake --cores 2 accuracy`
+# runs the accuracy study of the config's `study` entry.
 
 
 from snakemake.utils import min_version
@@ -23,6 +24,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/study.smk"
 
 
 rule all:

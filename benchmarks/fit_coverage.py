@@ -1,18 +1,25 @@
 """Do the fits' stated errors cover the scatter between independent reproductions?
 
-    python benchmarks/fit_coverage.py --reproductions 8 --out results/benchmarks/fit_coverage.parquet
+    python benchmarks/fit_coverage.py --scene pt --reproductions 12 [--out FILE.parquet]
+    python benchmarks/fit_coverage.py --scene epm --reproductions 12
 
-Reproduces one cheap scene (PT, cuspy, exact steps; T = 0, 3e-4, 1e-3, 3e-3; gdot 1e-3 to
-0.1, 7 rates; rel_err 0.005) with the scene seeds 1, ..., R, and fits each as the workflow does: the
-T = 0 power law, then the free collapse with sigma_c held at the T = 0 fit's (each bootstrap
-replica at a draw within its error; ``--exact-hold``: at the value itself). For sigma_c,
-beta, psi and 1/alpha it prints the scatter ratio std(estimates) / median(stated error) with
-its 95 % interval (chi2 law of R - 1 degrees of freedom; 1 for honest errors), and the
+Reproduces one cheap scene with the scene seeds 1, ..., R and fits each as the workflow does:
+the T = 0 fit, then the free collapse with sigma_c held at the T = 0 fit's (each bootstrap
+replica at a draw within its error; ``--exact-hold``: at the value itself). The scenes:
+
+- ``pt``: cuspy, exact steps; T = 0, 3e-4, 1e-3, 3e-3; gdot 1e-3 to 0.1 (7 rates); rel_err 0.005;
+  the T = 0 power law (sigma_c, beta);
+- ``epm``: instantaneous events, alpha = 2, L = 32, dt = 0.1; T = 0, 0.003, 0.01, 0.03; gdot
+  1e-4 to 1e-2 (5 rates); rel_err 0.003; the T = 0 curve is flat (sigma_c, its plateau; no beta).
+
+For each estimate it prints the scatter ratio std(estimates) / median(stated error) with its
+95 % interval (chi2 law of R - 1 degrees of freedom; 1 for honest errors), and the
 leave-one-out coverage: the fraction of reproductions within one combined error of the mean
 of the others (68 % for honest errors).
 """
 
 import argparse
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -25,22 +32,35 @@ from yielding.config import accuracy, model_defaults
 from yielding.io import write_parquet
 from yielding.simulate import simulate_point
 
-PARAMS = {"potential": "cuspy", "integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3}
-TEMPERATURES = (0.0, 0.0003, 0.001, 0.003)
-RATES = tuple(np.logspace(-3, -1, 7))
-ACCURACY = accuracy(rel_err=0.005, t_max=1e9)
+
+class Scene(NamedTuple):
+    model: str
+    params: dict
+    temperatures: tuple
+    rates: tuple
+    rel_err: float
+    t0_shape: str  # the T = 0 fit's shape (yielding.analysis.fits.fit_t0)
+
+
+SCENES = {
+    "pt": Scene("pt", {"potential": "cuspy", "integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3},
+                (0.0, 0.0003, 0.001, 0.003), tuple(np.logspace(-3, -1, 7)), 0.005, "auto"),
+    "epm": Scene("epm", {"L": 32, "alpha": 2.0, "events": "instantaneous", "dt": 0.1},
+                 (0.0, 0.003, 0.01, 0.03), tuple(np.logspace(-4, -2, 5)), 0.003, "flat"),
+}  # fmt: skip
 ESTIMATES = {"sigma_c": ("T0", "sigma_c", "sigma_c_boot_err"), "beta": ("T0", "beta", "beta_boot_err"),
              "psi": ("collapse", "psi", "psi_err"),
              "inv_alpha": ("collapse", "inv_alpha", "inv_alpha_err")}  # fmt: skip
 
 
-def reproduce(seed: int, exact_hold: bool = False) -> dict:
-    """One reproduction of the scene: its T = 0 fit and its collapse fit, as one row; with
+def reproduce(scene: Scene, seed: int, exact_hold: bool = False) -> dict:
+    """One reproduction of ``scene``: its T = 0 fit and its collapse fit, as one row; with
     ``exact_hold`` the collapse holds sigma_c at the T = 0 value without its error."""
-    params = model_defaults("pt") | PARAMS
-    rows = [simulate_point("pt", params, T, g, seed, ACCURACY)[0] for T in TEMPERATURES for g in RATES]
+    params = model_defaults(scene.model) | scene.params
+    acc = accuracy(rel_err=scene.rel_err, t_max=1e9)
+    rows = [simulate_point(scene.model, params, T, g, seed, acc)[0] for T in scene.temperatures for g in scene.rates]
     curves = flow_curve(pd.DataFrame(rows).assign(scene="s"))
-    t0 = fit_t0(curves)
+    t0 = fit_t0(curves, shape=scene.t0_shape)
     held_err = 0.0 if exact_hold else t0["sigma_c_boot_err"]
     collapse, _ = fit_collapse(select(curves), sigma_c=t0["sigma_c"], sigma_c_err=held_err, grid=15, n_boot=100,
                                boot_grid=7)  # fmt: skip
@@ -55,6 +75,8 @@ def coverage(table: pd.DataFrame) -> pd.DataFrame:
     R = len(table)
     for name in ESTIMATES:
         x, err = table[name].to_numpy(float), table[f"{name}_err"].to_numpy(float)
+        if not np.isfinite(x).all():
+            continue  # not estimated by this scene (beta of a flat T = 0 curve)
         ratio = np.std(x, ddof=1) / np.median(err)
         lo, hi = (np.sqrt((R - 1) / chi2.ppf(q, R - 1)) * ratio for q in (0.975, 0.025))
         others = (x.sum() - x) / (R - 1)
@@ -67,11 +89,13 @@ def coverage(table: pd.DataFrame) -> pd.DataFrame:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--scene", choices=sorted(SCENES), default="pt")
     parser.add_argument("--reproductions", type=int, default=8)
     parser.add_argument("--exact-hold", action="store_true", help="hold sigma_c without its error (as before)")
     parser.add_argument("--out", default="")
     args = parser.parse_args()
-    table = pd.DataFrame([reproduce(seed, args.exact_hold) for seed in range(1, args.reproductions + 1)])
+    scene = SCENES[args.scene]
+    table = pd.DataFrame([reproduce(scene, seed, args.exact_hold) for seed in range(1, args.reproductions + 1)])
     print(table.to_markdown(index=False, floatfmt=".4g"))
     summary = coverage(table)
     print(summary.to_markdown(index=False, floatfmt=".3g"))

@@ -7,7 +7,7 @@ scenes:
     params: {potential: cuspy, k0: 0.5, a: 1.0, b: 1.0, integrator: exact, dt: 0.05,
              dt_rate_exponent: 0.3333333333333333}
     temperatures: [0, 0.003, 0.01]
-    gdot: {logspace: [-2, -1, 4]}
+    gdot: {logspace: [-2, -1, 5]}
     accuracy: {rel_err: 0.02, t_max: 3.0e+4, min_eff: 20}
     seed: 1
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.5862}}
@@ -73,6 +73,11 @@ scenes:
     temperatures: [0]
     gdot: [1.0e-3, 0.5]
     seed: 4
+
+# the accuracy study at this scale (`snakemake --cores 2 accuracy --configfile config/ci.yaml`)
+study:
+  pt_cuspy:
+    knobs: {rel_err: [0.04], gdot_min: [0.015]}
 
 figures:
   fig03_epm_instantaneous: {kind: flow_collapse, scenes: [epm_inst], psi: 0.75, inv_alpha: 0.5}

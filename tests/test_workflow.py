@@ -50,6 +50,21 @@ def test_every_config_dry_runs(snakemake_exe, tmp_path, config_file):
     config = ycfg.validate(yaml.safe_load(config_file.read_text()))
     for fig in config["figures"]:
         assert any(f"results/figures/{fig}.pdf" in o for o in outputs)
+    assert not any("__" in o or "results/study/" in o for o in outputs)  # the study is a target of its own
+
+
+def test_the_accuracy_target_asks_only_for_the_study(snakemake_exe, tmp_path):
+    """`snakemake accuracy`: the studied scene's and its variants' points and fits, the study;
+    no figure, no summary; a variant of the lowest rate has no points of its own."""
+    config = ycfg.validate(yaml.safe_load((ROOT / "config" / "ci.yaml").read_text()))
+    outputs = dry_run_outputs(snakemake_exe, tmp_path, "accuracy", "--configfile", str(ROOT / "config" / "ci.yaml"))
+    simulated = {o.split("/")[2] for o in outputs if o.startswith("results/points/")}
+    fitted = {o.split("/")[2] for o in outputs if o.startswith("results/fits/")}
+    assert simulated == {"pt_cuspy", "pt_cuspy__rel_err_0p04"}
+    assert fitted == simulated | {"pt_cuspy__gdot_min_0p015"}
+    assert not any(o.startswith(("results/figures/", "results/summary")) for o in outputs)
+    points = sorted(o for o in outputs if o.startswith("results/points/"))
+    assert len(points) == 2 * len(ycfg.scene_points(config, "pt_cuspy"))
 
 
 def test_one_figure_target_runs_only_its_scene(snakemake_exe, tmp_path):
@@ -242,3 +257,22 @@ def test_report_gathers_every_figure_with_its_caption(snakemake_exe, ci_run):
     # each figure's labels, read from the run when the report is made: what it measured
     fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
     assert f"pt_cuspy T = 0: sigma_c = {fit['sigma_c']:.4g}" in html and "collapse: S = " in html
+
+
+@pytest.mark.workflow
+def test_ci_accuracy_study_runs_its_variants_only(snakemake_exe, ci_run):
+    """After the CI run, `snakemake accuracy` runs the variants (the scene's own points are
+    there) and tabulates them: the lowest-rate variant's points are the scene's, so its cost is
+    theirs and less than the scene's; the looser target's sigma_c error is the larger."""
+    before = {p: p.stat().st_mtime_ns for p in (ci_run / "points" / "pt_cuspy").rglob("*.parquet")}
+    proc = snakemake(snakemake_exe, "accuracy", "--configfile", str(ROOT / "config" / "ci.yaml"), "--cores", "2",
+                     cwd=ci_run.parent)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert before == {p: p.stat().st_mtime_ns for p in (ci_run / "points" / "pt_cuspy").rglob("*.parquet")}
+    table = pd.read_parquet(ci_run / "study" / "accuracy.parquet").set_index("knob")
+    assert list(table.index) == ["default", "rel_err", "gdot_min"]
+    own = pd.read_parquet(ci_run / "flowcurves" / "pt_cuspy.parquet")
+    assert table.loc["default", "seconds"] == pytest.approx(own["wall_s"].sum())
+    assert table.loc["gdot_min", "seconds"] == pytest.approx(own.loc[own["gdot"] >= 0.015, "wall_s"].sum())
+    assert table.loc["rel_err", "sigma_c_err"] > table.loc["default", "sigma_c_err"]
+    assert (ci_run / "study" / "pt_cuspy.png").stat().st_size > 0

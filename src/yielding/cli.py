@@ -343,8 +343,38 @@ def _read_config(path) -> dict:
 
 def cmd_check_config(args) -> None:
     config = _read_config(args.config)
+    from .study import point_scene, variants, with_variants
+
     n = sum(len(cfg.scene_points(config, s)) for s in config["scenes"])
     print(f"{args.config}: valid; {len(config['scenes'])} scenes, {n} points, {len(config['figures'])} figures")
+    if study := variants(config):
+        every = with_variants(config)
+        extra = sum(len(cfg.scene_points(every, name)) for name in study if point_scene(study, name) == name)
+        print(f"study (snakemake accuracy): {len(study)} variants of {len(config['study'])} scenes, {extra} new points")
+
+
+def cmd_study(args) -> None:
+    from . import study
+    from .figures.accuracy import accuracy
+
+    spec = json.loads(args.spec)
+    paper = _read_config(args.paper) if args.paper else None
+    rows, paper_s = [], {}
+    for v in spec["variants"]:
+        flow = pd.read_parquet(v["flow"])
+        t0, collapse = pd.read_parquet(v["t0"]).iloc[0], pd.read_parquet(v["collapse"]).iloc[0]
+        rows.append(study.variant_row(v, flow, t0, collapse, spec["theory"][v["base"]]))
+        if v["knob"] == "default":
+            paper_s[v["base"]] = study.paper_seconds(paper, v["base"], flow)
+    table = study.table(pd.DataFrame(rows), spec.get("exact_sigma_c"))
+    table["paper_seconds"] = table["base"].map(paper_s)
+    out = Path(args.out)
+    write_parquet(table, out)
+    text = ["# The accuracy study", "", study.cheapest(table).to_markdown(index=False, floatfmt=".3g"), "",
+            table.to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
+    write_bytes("\n".join(text).encode(), out.with_suffix(".md"))
+    for base in dict.fromkeys(table["base"]):
+        accuracy(base, {"scenes": [base]}, [str(out)], str(out.with_name(f"{base}.pdf")))
 
 
 class _WithModelParameters(argparse.RawDescriptionHelpFormatter):
@@ -529,6 +559,17 @@ def _output_commands(sub) -> None:
     p = sub.add_parser("config-reference", help="the config reference (config/README.md), made from the schema")
     p.add_argument("--out", required=True, help="Markdown file (written atomically)")
     p.set_defaults(func=cmd_config_reference)
+
+    p = sub.add_parser(
+        "study",
+        help="the accuracy study's table (Parquet, Markdown) and a figure per scene, from its variants' fits",
+    )
+    p.add_argument("--spec", required=True,
+                   help="JSON {variants: [{base, knob, value, flow, t0, collapse}], theory: {scene: {psi, inv_alpha}}, "
+                   "exact_sigma_c: {scene: value}}")  # fmt: skip
+    p.add_argument("--paper", default="", help="the paper-scale config whose cost each figure marks (estimated)")
+    p.add_argument("--out", required=True, help="the table's Parquet; its .md and SCENE.pdf/.png/.parquet go beside it")
+    p.set_defaults(func=cmd_study)
 
     p = sub.add_parser("check-config", help="validate a config file and count its points")
     p.add_argument("config")

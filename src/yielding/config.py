@@ -225,6 +225,9 @@ def check(config: dict) -> None:
                     f"config key {where}: a trajectory figure draws a pt scene with temperatures [0], a = 0"
                 )
     _check_analysis_figures(config)
+    from .study import variants  # the study's variants are scenes: each is checked as one
+
+    variants(config)
 
 
 def _check_analysis_figures(config: dict) -> None:

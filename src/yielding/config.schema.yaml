@@ -38,6 +38,38 @@ properties:
     type: object
     propertyNames: {pattern: "^fig[0-9]{2}_[A-Za-z0-9_]+$"}
     additionalProperties: {$ref: "#/$defs/figure"}
+  study:
+    description: >
+      the accuracy study (`snakemake --cores 2 accuracy`, not part of the default target),
+      {SCENE: {knobs: {KNOB: [values]}, sigma_c: exact}}: per scene, knobs and the values each
+      takes in turn, one knob at a time, the scene's own setting kept for the others; a knob is
+      a model parameter, rel_err, or gdot_min / sigma_min (the lowest driving value; its points
+      are the scene's); sigma_c, where known, is the reference of sigma_c's error. Each value
+      makes a variant scene SCENE__KNOB_VALUE, run and fitted as a scene; results/study/ sets
+      its sigma_c, beta and S at the theory's exponents beside its cost (yielding.study)
+    type: object
+    default: {}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [knobs]
+      properties:
+        knobs:
+          type: object
+          minProperties: 1
+          description: >
+            KNOB: [values]; a knob is a key of the scene's model parameters, rel_err (its
+            accuracy target) or gdot_min / sigma_min (its lowest driving value: the grid less
+            the values below it, points shared with the scene)
+          additionalProperties:
+            type: array
+            minItems: 1
+            items: {type: [number, string]}
+        sigma_c:
+          type: number
+          description: >
+            the scene's exact sigma_c where it is known (a test's quasi-static limit); without
+            it sigma_c's error is measured from the variant with the smallest stated error
 
 $defs:
   grid:

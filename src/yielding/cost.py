@@ -41,9 +41,13 @@ def load_records(folder) -> pd.DataFrame:
     for f in files:
         row = pd.read_parquet(f)
         parts.append(row[[c for c in (*RECORD_COLUMNS, "L") if c in row]].assign(path=str(f)))
-    table = pd.concat(parts, ignore_index=True)
+    return as_records(pd.concat(parts, ignore_index=True))
+
+
+def as_records(table: pd.DataFrame) -> pd.DataFrame:
+    """Result rows (points, or a flow curve's) as records: with ``L`` and the driving value ``drive``."""
     if "L" not in table:
-        table["L"] = np.nan
+        table = table.assign(L=np.nan)
     return table.assign(drive=table["gdot"].where(table["observable"] == "sigma", table["sigma"]))
 
 

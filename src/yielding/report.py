@@ -110,8 +110,27 @@ def results_page(results: Path) -> str:
             out += [f"The simulate jobs ran {job_s:.0f} s in all (Snakemake's `benchmark` files); "
                     f"{cost['wall_s'].sum() / job_s:.0%} of that was simulation, the rest process start, "
                     "imports, compiled-code loads and FFT plans.", ""]  # fmt: skip
+    out += _study_section(results / "study" / "accuracy.parquet")
     out += _benchmark_sections(results / "benchmarks")
     return "\n".join(out)
+
+
+def _study_section(path: Path) -> list[str]:
+    """The accuracy study's tables, where the run has one (``snakemake --cores 2 accuracy``)."""
+    from .study import cheapest
+
+    if not path.exists():
+        return []
+    study = pd.read_parquet(path)
+    cols = ["base", "knob", "value", "seconds", "sigma_c", "sigma_c_err", "sigma_c_error", "beta", "beta_err",
+            "beta_error", "theory_S", "pareto_beta_error", "paper_seconds"]  # fmt: skip
+    return ["## The accuracy study", "",
+            f"`snakemake --cores 2 accuracy`, as recorded in `{path}` (figures beside it). What a beta within "
+            "10, 3 and 1 % of the theory's cost (core-seconds of the points), and the knob that moves beta most:",
+            "", cheapest(study).to_markdown(index=False, floatfmt=".3g"), "",
+            "Every variant (one knob at a time; `sigma_c_error` against the variant with the smallest stated "
+            "error, `beta_error` against the theory):", "",
+            study[cols].to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
 
 
 def measured(numbers, fits) -> str:

@@ -27,7 +27,8 @@ def analysis_inputs(spec):
 
 
 def analysis_figure(kind, scene):
-    """The figure of this kind that shows the scene."""
+    """The figure of this kind that shows the scene (for a study variant, its scene)."""
+    scene = STUDY[scene]["base"] if scene in STUDY else scene
     for spec in config["figures"].values():
         if spec["kind"] == kind and scene in spec["scenes"]:
             return spec
@@ -81,7 +82,7 @@ def fit_settings(wildcards):
 
 def theory_args(wildcards, prefix=""):
     """--psi=... --inv-alpha=... from the scene's theory entry ('' if it has none)."""
-    theory = config["scenes"][wildcards.scene].get("theory")
+    theory = WITH_STUDY["scenes"][wildcards.scene].get("theory")
     if theory is None:
         return ""
     return (

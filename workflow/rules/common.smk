@@ -12,8 +12,10 @@ from snakemake.utils import validate
 SRC = Path(workflow.basedir) / "src"
 sys.path.insert(0, str(SRC))
 
+import dataclasses  # noqa: E402
 import jsonschema  # noqa: E402
 import yielding.config as ycfg  # noqa: E402
+import yielding.study as ystudy  # noqa: E402
 
 
 def _validated(config):
@@ -33,6 +35,12 @@ def _validated(config):
 
 _validated(config)
 RESULTS = config["results"]
+# The accuracy study's variant scenes (workflow/rules/study.smk); jobs look scenes up in
+# WITH_STUDY, the default target and the summary only ever name the config's own.
+STUDY = ystudy.variants(config)
+WITH_STUDY = config | {
+    "scenes": config["scenes"] | {name: v["scene"] for name, v in STUDY.items()}
+}
 # The rules' `python` is the interpreter that runs Snakemake, not whatever `python` comes first
 # on PATH (a shell function in every job's bash, before the rule's command); with
 # `--sdm conda` it is the job's conda environment's, which installs the package itself.
@@ -56,7 +64,7 @@ def runtimes():
     """Every point's time limit in minutes, computed once (it reads the runtime_from run)."""
     from yielding.cost import runtime_minutes
 
-    return runtime_minutes(config)
+    return runtime_minutes(WITH_STUDY)
 
 
 def point_file(p):
@@ -64,7 +72,12 @@ def point_file(p):
 
 
 def scene_point_files(scene):
-    return [point_file(p) for p in ycfg.scene_points(config, scene)]
+    """The scene's point files; a study variant of its lowest driving value has its scene's."""
+    source = ystudy.point_scene(STUDY, scene)
+    return [
+        point_file(dataclasses.replace(p, scene=source))
+        for p in ycfg.scene_points(WITH_STUDY, scene)
+    ]
 
 
 def state_file(p):
@@ -75,9 +88,9 @@ def point_inputs(wildcards):
     """{"state": file} of the point a chained point starts from (none for a chain's first), and
     {"wisdom": file} of the FFT plans of a model that makes them (the same plans in every job).
     """
-    p = ycfg.find_point(config, wildcards.scene, wildcards.T, wildcards.value)
-    q = ycfg.previous_point(config, p)
-    scene = config["scenes"][wildcards.scene]
+    p = ycfg.find_point(WITH_STUDY, wildcards.scene, wildcards.T, wildcards.value)
+    q = ycfg.previous_point(WITH_STUDY, p)
+    scene = WITH_STUDY["scenes"][wildcards.scene]
     inputs = {"state": state_file(q)} if q else {}
     if ycfg.MODELS[scene["model"]].USES_FFT:
         inputs["wisdom"] = f"{RESULTS}/fftw/L={scene['params']['L']}.wisdom"
@@ -85,8 +98,8 @@ def point_inputs(wildcards):
 
 
 def simulate_args(wildcards):
-    p = ycfg.find_point(config, wildcards.scene, wildcards.T, wildcards.value)
-    return " ".join(shlex.quote(a) for a in ycfg.point_arguments(config, p))
+    p = ycfg.find_point(WITH_STUDY, wildcards.scene, wildcards.T, wildcards.value)
+    return " ".join(shlex.quote(a) for a in ycfg.point_arguments(WITH_STUDY, p))
 
 
 def trajectory_args(wildcards):
@@ -99,7 +112,7 @@ def trajectory_args(wildcards):
 
 def fit_range_args(wildcards):
     """--gdot-min 0.0 --gdot-max ... from the scene's fit_T0 entry."""
-    fit = config["scenes"][wildcards.scene]["fit_T0"]
+    fit = WITH_STUDY["scenes"][wildcards.scene]["fit_T0"]
     return " ".join(
         f"--{key.replace('_', '-')}={value!r}" for key, value in fit.items()
     )

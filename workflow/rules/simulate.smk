@@ -38,7 +38,7 @@ rule simulate:
         mem_mb=1000,
         cpus_per_task=lambda w, threads: threads,
     params:
-        model=lambda w: config["scenes"][w.scene]["model"],
+        model=lambda w: WITH_STUDY["scenes"][w.scene]["model"],
         args=simulate_args,
         state_in=lambda w, input: (
             f"--state-in {input.state}" if "state" in input.keys() else ""

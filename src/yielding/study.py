@@ -1,0 +1,203 @@
+"""The accuracy study: what each knob of a scene buys in its headline numbers, and at what cost.
+
+A config's ``study`` entry, ``{SCENE: {knobs: {KNOB: [values]}, sigma_c: exact}}``, makes one
+variant scene per knob value, every other setting kept at the scene's own (one knob at a
+time). A knob is a key of the scene's model parameters (``L``, ``dt``, ``eps``, ``integrator``,
+...), ``rel_err`` (its accuracy target), or ``gdot_min`` / ``sigma_min`` (the lowest driving
+value: the scene's grid less the values below it; those variants' points are the scene's own,
+so they cost no new simulation). Each variant runs through the workflow as a scene does
+(points, flow curve, T = 0 fit, collapse fit), and :func:`table` sets their headline numbers
+beside their cost:
+
+- ``seconds``: the core-seconds of the variant's points (the sum of their ``wall_s``, one core
+  each), and ``paper_seconds`` beside it, the scene's cost in ``config/paper.yaml`` as
+  :func:`yielding.cost.predict` estimates it from these points;
+- ``sigma_c_error``: ``|sigma_c - sigma_c_ref| / sigma_c_ref``, the reference being the
+  entry's exact ``sigma_c`` where one is known, else the scene's variant with the smallest
+  stated sigma_c error (``reference`` marks it; its own error is then 0 by construction);
+- ``beta_error``: ``|beta - beta_theory| / beta_theory`` (the fidelity criterion's measure);
+- ``theory_S``: the collapse measure at the theory's exponents (its best sigma_c);
+- ``pareto_<measure>``: no other variant of the scene is at most as costly with at most that
+  error, one of them strictly.
+"""
+
+import copy
+import re
+
+import numpy as np
+import pandas as pd
+
+from .analysis.fits import MIN_POINTS
+from .config import ConfigError, grid_values, model_defaults, validate
+from .keys import fmt
+from .models import MODELS
+
+SEPARATOR = "__"  # variant scene: SCENE__KNOB_VALUE
+MEASURES = ("sigma_c_error", "beta_error", "theory_S")
+
+
+def _slug(value) -> str:
+    """A value as scene-name characters: 0.05 -> 0p05, 1e-05 -> 1em05."""
+    text = fmt(value) if isinstance(value, int | float) and not isinstance(value, bool) else str(value)
+    return re.sub(r"[^A-Za-z0-9_]", "", text.replace(".", "p").replace("-", "m"))
+
+
+def variants(config: dict) -> dict[str, dict]:
+    """``{name: {"scene": variant scene, "base": SCENE, "knob": KNOB, "value": value}}`` of the
+    config's study, each variant validated as a scene; :class:`ConfigError` names the study key."""
+    out = {}
+    for base, entry in config.get("study", {}).items():
+        if base not in config["scenes"]:
+            raise ConfigError(f"config key study.{base}: no such scene (scenes: {sorted(config['scenes'])})")
+        scene = config["scenes"][base]
+        _check_studied(config, base)
+        drive = MODELS[scene["model"]].DRIVE
+        for knob, values in entry["knobs"].items():
+            for i, value in enumerate(values):
+                where = f"study.{base}.knobs.{knob}[{i}]"
+                variant = _vary(scene, knob, value, drive, f"config key {where} = {value!r}")
+                name = f"{base}{SEPARATOR}{knob}_{_slug(value)}"
+                if name in out or name in config["scenes"]:
+                    raise ConfigError(f"config key {where} = {value!r}: repeats a value (variant {name})")
+                try:
+                    validate({"scenes": {name: variant}, "figures": {}})
+                except ConfigError as err:  # its reason, without the variant's own key
+                    why = str(err).split(": ", 1)[-1] if str(err).startswith("config key") else str(err)
+                    raise ConfigError(f"config key {where} = {value!r}: {why}") from None
+                out[name] = {"scene": variant, "base": base, "knob": knob, "value": value}
+    return out
+
+
+def _check_studied(config: dict, base: str) -> None:
+    """A studied scene has what its headline numbers need: T = 0 (sigma_c, beta), a theory
+    (beta's error, S) and a collapse_quality figure (the collapse fit's settings)."""
+    scene = config["scenes"][base]
+    shown = any(f["kind"] == "collapse_quality" and base in f["scenes"] for f in config["figures"].values())
+    for lacks, missing in ((0 not in scene["temperatures"], "T = 0 among its temperatures"),
+                           ("theory" not in scene, "a theory entry"),
+                           (not shown, "a collapse_quality figure that shows it")):  # fmt: skip
+        if lacks:
+            raise ConfigError(f"config key study.{base}: a studied scene needs {missing}")
+
+
+def _vary(scene: dict, knob: str, value, drive: str, where: str) -> dict:
+    """``scene`` with one knob set to ``value``."""
+    variant = copy.deepcopy(scene)
+    if knob == "rel_err":
+        variant["accuracy"]["rel_err"] = value
+    elif knob == f"{drive}_min":
+        grid = [v for v in grid_values(scene[drive]) if v >= value * (1 - 1e-9)]
+        if len(grid) < MIN_POINTS:
+            raise ConfigError(
+                f"{where}: leaves {len(grid)} of the scene's {drive} values; the T = 0 fit needs {MIN_POINTS}"
+            )
+        variant[drive] = grid
+    elif knob in model_defaults(scene["model"]):
+        variant["params"][knob] = value
+    else:
+        raise ConfigError(
+            f"{where}: not a knob; one of rel_err, {drive}_min or a {scene['model']} parameter "
+            f"({', '.join(sorted(model_defaults(scene['model'])))})"
+        )
+    return variant
+
+
+def with_variants(config: dict) -> dict:
+    """``config`` with the study's variant scenes among its scenes (the study's own is unchanged)."""
+    return config | {"scenes": config["scenes"] | {n: v["scene"] for n, v in variants(config).items()}}
+
+
+def point_scene(study: dict, name: str) -> str:
+    """The scene whose point files hold ``name``'s points (``study``: :func:`variants`): a
+    ``*_min`` variant's are its base scene's, the same points by the same seed."""
+    meta = study.get(name)
+    if meta is not None and meta["knob"].endswith("_min"):
+        return meta["base"]
+    return name
+
+
+def variant_row(meta: dict, flow: pd.DataFrame, t0: dict, collapse: dict, theory: dict) -> dict:
+    """One row of the study from a variant's (or its base scene's) flow curve and fits; ``meta``:
+    its ``base``, ``knob`` and ``value``; ``theory``: the scene's psi and inv_alpha."""
+    return {
+        "base": meta["base"],
+        "knob": meta["knob"],
+        "value": str(meta["value"]),
+        "seconds": float(flow["wall_s"].sum()),
+        "points": len(flow),
+        "sigma_c": float(t0["sigma_c"]),
+        "sigma_c_err": float(t0["sigma_c_boot_err"]),
+        "beta": float(t0["beta"]),
+        "beta_err": float(t0["beta_boot_err"]),
+        "theory_beta": float(theory["psi"]) / float(theory["inv_alpha"]),
+        "theory_S": float(collapse.get("theory_S", np.nan)),
+    }
+
+
+def paper_seconds(paper: dict | None, base: str, flow: pd.DataFrame) -> float:
+    """The core-seconds of scene ``base`` in the (validated) ``paper`` config, predicted from the
+    points in ``flow`` (:func:`yielding.cost.predict`); NaN where the paper config lacks it."""
+    from .cost import as_records, predict
+
+    if paper is None or base not in paper["scenes"]:
+        return float("nan")
+    one = paper | {"scenes": {base: paper["scenes"][base]}}
+    return float(predict(one, as_records(flow.assign(scene=base)))["seconds"].sum())
+
+
+def pareto(cost, error) -> np.ndarray:
+    """True where no other entry has cost <= and error <=, one strictly (NaN errors: False)."""
+    cost, error = np.asarray(cost, float), np.asarray(error, float)
+    ok = np.isfinite(cost) & np.isfinite(error)
+    front = np.zeros(len(cost), bool)
+    for i in np.flatnonzero(ok):
+        no_worse = ok & (cost <= cost[i]) & (error <= error[i])
+        better = no_worse & ((cost < cost[i]) | (error < error[i]))
+        front[i] = not better.any()
+    return front
+
+
+def table(rows: pd.DataFrame, exact_sigma_c: dict[str, float] | None = None) -> pd.DataFrame:
+    """The study table from one row per scene or variant: ``base``, ``knob``, ``value`` (the base
+    scene's own row: knob ``default``), ``seconds``, ``sigma_c``, ``sigma_c_err``, ``beta``,
+    ``beta_err``, ``theory_beta``, ``theory_S``; adds the error measures, ``reference`` and the
+    Pareto flags (module docstring). ``exact_sigma_c``: the known sigma_c of a base scene."""
+    exact_sigma_c = exact_sigma_c or {}
+    out = []
+    for base, group in rows.groupby("base", sort=False):
+        group = group.copy()
+        if base in exact_sigma_c:
+            ref = float(exact_sigma_c[base])
+            group["reference"] = False
+        else:
+            best = group["sigma_c_err"].idxmin()
+            ref = float(group.loc[best, "sigma_c"])
+            group["reference"] = group.index == best
+        group["sigma_c_ref"] = ref
+        group["sigma_c_error"] = (group["sigma_c"] - ref).abs() / abs(ref)
+        group["beta_error"] = (group["beta"] - group["theory_beta"]).abs() / group["theory_beta"]
+        for measure in MEASURES:
+            group[f"pareto_{measure}"] = pareto(group["seconds"], group[measure])
+        out.append(group)
+    return pd.concat(out, ignore_index=True)
+
+
+def cheapest(study: pd.DataFrame, levels=(0.10, 0.03, 0.01)) -> pd.DataFrame:
+    """Per base scene and error level: the cheapest variant whose beta lies within that relative
+    distance of the theory's (none: ``seconds`` NaN), and the knob whose values move beta most."""
+    out = []
+    for base, group in study.groupby("base", sort=False):
+        varied = group[group["knob"] != "default"]
+        spread = varied.groupby("knob")["beta"].agg(lambda b: b.max() - b.min()) if len(varied) else pd.Series()
+        dominant = str(spread.idxmax()) if spread.notna().any() else ""
+        for level in levels:
+            ok = group[group["beta_error"] <= level]
+            row = ok.loc[ok["seconds"].idxmin()] if len(ok) else None
+            out.append({
+                "base": base, "level": level,
+                "seconds": float(row["seconds"]) if row is not None else float("nan"),
+                "variant": f"{row['knob']}={row['value']}" if row is not None else "not reached",
+                "best_beta_error": float(group["beta_error"].min()),
+                "knob_moving_beta_most": dominant,
+            })  # fmt: skip
+    return pd.DataFrame(out)
