@@ -101,7 +101,7 @@ scenes:
 # each value a variant scene; results/study/ sets sigma_c, beta and S beside their cost.
 study:
   pt_cuspy:
-    knobs: {rel_err: [0.01, 0.006], dt: [0.02, 0.2], gdot_min: [3.16e-4, 1.0e-3], noise_law: [eta_h]}
+    knobs: {rel_err: [0.01, 0.006], dt: [0.02, 0.2], gdot_min: [3.16e-4, 1.0e-3]}
   ham_cuspy:
     knobs: {L: [32, 96], dt: [0.05], rel_err: [0.04], sigma_min: [0.5]}
   epm_finite:
