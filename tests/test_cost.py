@@ -72,6 +72,12 @@ def test_a_tighter_target_costs_its_square_and_a_larger_lattice_its_fft():
     assert one(config, lattice)["seconds"] == pytest.approx(3.0 * 4.8)
 
 
+def test_half_the_step_costs_twice_as_much_for_the_same_run():
+    recs = records([(0, 1e-2, 3.0, 1e3, "t_max", 0.02)]).assign(dt=0.1)
+    assert one(scene([0], [1e-2], dt=0.05), recs)["seconds"] == pytest.approx(6.0)
+    assert one(scene([0], [1e-2], dt=0.05), recs.drop(columns="dt"))["seconds"] == pytest.approx(3.0)
+
+
 def test_a_run_predicted_past_t_max_is_cut_there_and_a_scene_without_records_gets_its_bound():
     recs = records([(0, 1e-2, 100.0, 1e4, "t_max", 0.02), (0, 1e-1, 10.0, 1e3, "t_max", 0.02)])
     cut = one(scene([0], [1e-4], t_max=2e4), recs)  # 1e6 predicted: cut at 2e4, wall in proportion

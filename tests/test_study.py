@@ -88,3 +88,20 @@ def test_sigma_c_error_is_the_distance_from_a_known_quasi_static_limit():
     expected = abs(exact[0.2] - exact[0.5]) / exact[0.5]
     assert abs(table.loc["k0", "sigma_c_error"] - expected) < 3e-3
     assert not table["reference"].any()  # the exact value is the reference, not a variant
+
+
+def test_the_study_estimate_borrows_its_scenes_records_for_new_points_only():
+    """`yielding estimate --study`: a variant with points of its own is predicted from its
+    scene's records by the estimate's laws (here rel_err 0.003 -> 0.006: a quarter of the
+    time), a lowest-rate variant (the scene's own points) not at all."""
+    from yielding.cost import predict
+
+    config = with_study({"pt_cuspy": {"knobs": {"rel_err": [0.006], "gdot_min": [1e-3]}}})
+    rates = ycfg.grid_values(config["scenes"]["pt_cuspy"]["gdot"])
+    recs = pd.DataFrame({"scene": "pt_cuspy", "model": "pt", "T": 0.0, "gdot": rates, "wall_s": 8.0,
+                         "t_sim": 1e4, "stop_reason": "rel_err", "target_rel_err": 0.003, "observable": "sigma",
+                         "L": np.nan})  # fmt: skip
+    scenes, borrowed = study.estimate_inputs(config, recs.assign(drive=recs["gdot"]))
+    assert list(scenes["scenes"]) == ["pt_cuspy__rel_err_0p006"]
+    pred = predict(scenes, borrowed)
+    assert np.allclose(pred.loc[pred["T"] == 0, "seconds"], 2.0)

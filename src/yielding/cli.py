@@ -288,6 +288,10 @@ def cmd_estimate(args) -> None:
 
     config = _read_config(args.config)
     records = load_records(Path(args.results) / "points")
+    if args.study:
+        from .study import estimate_inputs
+
+        config, records = estimate_inputs(config, records)
     here, hosts = platform.node(), sorted(set(records["host"].dropna()))
     if args.speed is not None:
         speed, how = args.speed, f"speed {args.speed:g} as given"
@@ -530,6 +534,9 @@ def _output_commands(sub) -> None:
     p.add_argument("config")
     p.add_argument("--results", default="results", help="a run's results folder (its points and benchmarks)")
     p.add_argument("--cores", type=int, default=2, help="cores the wall time is given for")
+    p.add_argument("--study", action="store_true",
+                   help="the config's accuracy study instead (its variants' new points, from their scenes' "
+                   "records)")  # fmt: skip
     p.add_argument("--speed", type=float, default=None,
                    help="seconds here per second where the records ran (default: from both machines' "
                    "calibrate-kernels, or 1 on the same machine)")  # fmt: skip

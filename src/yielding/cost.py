@@ -4,11 +4,12 @@ A point's wall time and run length (``wall_s``, ``t_sim``) are read off the reco
 its scene (``results/points``): at one temperature their logs are linear in log gdot (in
 sigma, for a stress-driven model) between the recorded driving values, and beyond them follow
 the least-squares line through them all; between recorded temperatures they are linear in
-log T, and T = 0 is read only from T = 0. Three corrections, each a scaling law:
+log T, and T = 0 is read only from T = 0. Four corrections, each a scaling law:
 
 - accuracy: a run stopped by its relative-error target lasts ``(rel_err_rec / rel_err)^2``
   times as long (the error of a mean falls as 1/sqrt(time));
 - size: a lattice step costs ``L^2 log L`` (an FFT pair), for the same run length;
+- step: a run of the same length takes ``dt_rec / dt`` times as many steps;
 - machine: seconds here per second where the records ran, per kernel: the ratio of the two
   machines' times for a fixed workload (:func:`calibrate_kernels`, cached per host by
   ``yielding calibrate-kernels``).
@@ -29,7 +30,7 @@ from .models import MODELS
 from .sources import cache_home
 
 RECORD_COLUMNS = ("scene", "model", "T", "gdot", "sigma", "observable", "wall_s", "steps", "t_sim", "stop_reason",
-                  "target_rel_err", "host")  # fmt: skip
+                  "target_rel_err", "host", "dt")  # fmt: skip
 
 
 def load_records(folder) -> pd.DataFrame:
@@ -94,8 +95,8 @@ def _log_at(rows: pd.DataFrame, T: float, value: float, log_drive: bool, column:
 
 def scaled_records(rows: pd.DataFrame, spec: dict) -> pd.DataFrame:
     """A scene's records brought to its config: ``t_sim`` times ``(rel_err_rec / rel_err)^2`` where
-    the record stopped on its relative-error target, ``wall_s`` times that and ``L^2 log L`` per
-    step."""
+    the record stopped on its relative-error target, ``wall_s`` times that, ``L^2 log L`` per
+    step and ``dt_rec / dt`` (where both are known)."""
     target = float(spec["accuracy"]["rel_err"])
     stopped = (rows["stop_reason"] == "rel_err").to_numpy()
     accuracy = np.where(stopped, (rows["target_rel_err"].to_numpy(float) / target) ** 2, 1.0)
@@ -103,7 +104,10 @@ def scaled_records(rows: pd.DataFrame, spec: dict) -> pd.DataFrame:
     if (L := spec["params"].get("L")) is not None:
         L_rec = rows["L"].to_numpy(float)
         size = (L / L_rec) ** 2 * math.log(L) / np.log(L_rec)
-    return rows.assign(t_sim=rows["t_sim"] * accuracy, wall_s=rows["wall_s"] * accuracy * size)
+    steps = np.ones(len(rows))
+    if (dt := spec["params"].get("dt")) is not None and "dt" in rows:
+        steps = np.nan_to_num(rows["dt"].to_numpy(float) / dt, nan=1.0)
+    return rows.assign(t_sim=rows["t_sim"] * accuracy, wall_s=rows["wall_s"] * accuracy * size * steps)
 
 
 def predict(config: dict, records: pd.DataFrame, speed: float | dict = 1.0) -> pd.DataFrame:

@@ -145,6 +145,17 @@ def paper_seconds(paper: dict | None, base: str, flow: pd.DataFrame) -> float:
     return float(predict(one, as_records(flow.assign(scene=base)))["seconds"].sum())
 
 
+def estimate_inputs(config: dict, records: pd.DataFrame) -> tuple[dict, pd.DataFrame]:
+    """For ``yielding estimate --study``: the variants with points of their own, as a config's
+    scenes, and the records, where a variant without records of its own borrows its scene's
+    (brought to the variant by the estimate's scaling laws)."""
+    found = variants(config)
+    own = {name: v for name, v in found.items() if point_scene(found, name) == name}
+    borrowed = [records[records["scene"] == v["base"]].assign(scene=name) for name, v in own.items()
+                if not (records["scene"] == name).any()]  # fmt: skip
+    return config | {"scenes": {n: v["scene"] for n, v in own.items()}}, pd.concat([records, *borrowed])
+
+
 def pareto(cost, error) -> np.ndarray:
     """True where no other entry has cost <= and error <=, one strictly (NaN errors: False)."""
     cost, error = np.asarray(cost, float), np.asarray(error, float)
