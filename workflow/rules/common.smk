@@ -35,7 +35,7 @@ def _validated(config):
 
 _validated(config)
 RESULTS = config["results"]
-# The accuracy study's variant scenes (workflow/rules/study.smk); jobs look scenes up in
+# The variant scenes of the accuracy study (rules in study.smk); jobs look scenes up in
 # WITH_STUDY, the default target and the summary only ever name the config's own.
 STUDY = ystudy.variants(config)
 WITH_STUDY = config | {
