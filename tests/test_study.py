@@ -41,7 +41,7 @@ def test_each_variant_changes_its_one_knob_and_keeps_the_rest():
 @pytest.mark.parametrize(
     "entry, words",
     [
-        ({"pt_cuspy": {"knobs": {"dtt": [0.1]}}}, ["study.pt_cuspy.knobs.dtt[0] = 0.1", "not a knob", "dt"]),
+        ({"pt_cuspy": {"knobs": {"dtt": [0.1]}}}, ["study.pt_cuspy.knobs.dtt[0] = 0.1", "not a knob", "t_max", "dt"]),
         ({"pt_cuspy": {"knobs": {"dt": [0.1, -1.0]}}}, ["study.pt_cuspy.knobs.dt[1] = -1.0", "(0, 10]"]),
         ({"pt_cuspy": {"knobs": {"gdot_min": [0.05]}}}, ["gdot_min[0] = 0.05", "leaves 1", "needs 4"]),
         ({"nope": {"knobs": {"dt": [0.1]}}}, ["study.nope", "no such scene"]),

@@ -43,8 +43,8 @@ properties:
       the accuracy study (`snakemake --cores 2 accuracy`, not part of the default target),
       {SCENE: {knobs: {KNOB: [values]}, sigma_c: exact}}: per scene, knobs and the values each
       takes in turn, one knob at a time, the scene's own setting kept for the others; a knob is
-      a model parameter, rel_err, or gdot_min / sigma_min (the lowest driving value; its points
-      are the scene's); sigma_c, where known, is the reference of sigma_c's error. Each value
+      a model parameter, an accuracy key, or gdot_min / sigma_min (the lowest driving value; its
+      points are the scene's); sigma_c, where known, is the reference of sigma_c's error. Each value
       makes a variant scene SCENE__KNOB_VALUE, run and fitted as a scene; results/study/ sets
       its sigma_c, beta and S at the theory's exponents beside its cost (yielding.study)
     type: object
@@ -58,9 +58,9 @@ properties:
           type: object
           minProperties: 1
           description: >
-            KNOB: [values]; a knob is a key of the scene's model parameters, rel_err (its
-            accuracy target) or gdot_min / sigma_min (its lowest driving value: the grid less
-            the values below it, points shared with the scene)
+            KNOB: [values]; a knob is a key of the scene's model parameters or of its accuracy
+            (rel_err, abs_err, t_max, min_eff), or gdot_min / sigma_min (its lowest driving
+            value: the grid less the values below it, points shared with the scene)
           additionalProperties:
             type: array
             minItems: 1

@@ -3,9 +3,9 @@
 A config's ``study`` entry, ``{SCENE: {knobs: {KNOB: [values]}, sigma_c: exact}}``, makes one
 variant scene per knob value, every other setting kept at the scene's own (one knob at a
 time). A knob is a key of the scene's model parameters (``L``, ``dt``, ``eps``, ``integrator``,
-...), ``rel_err`` (its accuracy target), or ``gdot_min`` / ``sigma_min`` (the lowest driving
-value: the scene's grid less the values below it; those variants' points are the scene's own,
-so they cost no new simulation). Each variant runs through the workflow as a scene does
+...), an accuracy key (``rel_err``, ``abs_err``, ``t_max``, ``min_eff``), or ``gdot_min`` /
+``sigma_min`` (the lowest driving value: the scene's grid less the values below it; those
+variants' points are the scene's own, so they cost no new simulation). Each variant runs through the workflow as a scene does
 (points, flow curve, T = 0 fit, collapse fit), and :func:`table` sets their headline numbers
 beside their cost:
 
@@ -83,8 +83,8 @@ def _check_studied(config: dict, base: str) -> None:
 def _vary(scene: dict, knob: str, value, drive: str, where: str) -> dict:
     """``scene`` with one knob set to ``value``."""
     variant = copy.deepcopy(scene)
-    if knob == "rel_err":
-        variant["accuracy"]["rel_err"] = value
+    if knob in variant["accuracy"]:
+        variant["accuracy"][knob] = value
     elif knob == f"{drive}_min":
         grid = [v for v in grid_values(scene[drive]) if v >= value * (1 - 1e-9)]
         if len(grid) < MIN_POINTS:
@@ -96,7 +96,7 @@ def _vary(scene: dict, knob: str, value, drive: str, where: str) -> dict:
         variant["params"][knob] = value
     else:
         raise ConfigError(
-            f"{where}: not a knob; one of rel_err, {drive}_min or a {scene['model']} parameter "
+            f"{where}: not a knob; one of {', '.join(scene['accuracy'])}, {drive}_min or a {scene['model']} parameter "
             f"({', '.join(sorted(model_defaults(scene['model'])))})"
         )
     return variant
@@ -194,21 +194,32 @@ def table(rows: pd.DataFrame, exact_sigma_c: dict[str, float] | None = None) -> 
 
 
 def cheapest(study: pd.DataFrame, levels=(0.10, 0.03, 0.01)) -> pd.DataFrame:
-    """Per base scene and error level: the cheapest variant whose beta lies within that relative
-    distance of the theory's (none: ``seconds`` NaN), and the knob whose values move beta most."""
+    """Per base scene and level: the cheapest variant whose beta is within that relative distance
+    of the theory's together with its error (``(|beta - theory| + beta_err) / theory <= level``:
+    a beta known only to 8 % cannot show 3 %; none: ``seconds`` NaN), what limits the closest
+    variant (``bias``, its distance, or ``statistics``, its error), and the knob whose values
+    move beta most."""
     out = []
     for base, group in study.groupby("base", sort=False):
+        bound = group["beta_error"] + group["beta_err"] / group["theory_beta"]
         varied = group[group["knob"] != "default"]
         spread = varied.groupby("knob")["beta"].agg(lambda b: b.max() - b.min()) if len(varied) else pd.Series()
-        dominant = str(spread.idxmax()) if spread.notna().any() else ""
+        closest = group.loc[bound.idxmin()] if bound.notna().any() else None
         for level in levels:
-            ok = group[group["beta_error"] <= level]
+            ok = group[bound <= level]
             row = ok.loc[ok["seconds"].idxmin()] if len(ok) else None
             out.append({
                 "base": base, "level": level,
                 "seconds": float(row["seconds"]) if row is not None else float("nan"),
-                "variant": f"{row['knob']}={row['value']}" if row is not None else "not reached",
-                "best_beta_error": float(group["beta_error"].min()),
-                "knob_moving_beta_most": dominant,
+                "variant": _label(row) if row is not None else "not reached",
+                "closest": _label(closest) if closest is not None else "",
+                "closest_bound": float(bound.min()),
+                "limited_by": ("statistics" if closest["beta_err"] / closest["theory_beta"] > closest["beta_error"]
+                               else "bias") if closest is not None else "",
+                "knob_moving_beta_most": str(spread.idxmax()) if spread.notna().any() else "",
             })  # fmt: skip
     return pd.DataFrame(out)
+
+
+def _label(row) -> str:
+    return "the scene's own" if row["knob"] == "default" else f"{row['knob']} = {row['value']}"
