@@ -7,7 +7,8 @@ results: results
 scenes:
   ham_cuspy:  # Fig. 1: Hamiltonian model, cuspy (parabolic) potentials (paper: 512^2)
     model: hamiltonian
-    params: {potential: cuspy, L: 64, amplitude: 1.0, dt: 0.1}
+    # L = 96 from the accuracy study: beta 1.41 +- 0.01 against 1.35 +- 0.02 at L = 64 (Measurements)
+    params: {potential: cuspy, L: 96, amplitude: 1.0, dt: 0.1}
     temperatures: [0, 0.0001, 0.0003, 0.001, 0.003]
     sigma: [0.44, 0.46, 0.48, 0.5, 0.52, 0.54, 0.56, 0.58, 0.6, 0.62, 0.64, 0.66, 0.68]
     accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
@@ -46,7 +47,8 @@ scenes:
       paper: {sigma_c: 0.8095, beta: 1.5, master_curve: {C: 2.25, C_prime: 0.08, kappa: 1.1}}
   epm_finite:  # Fig. 4: EPM, finite-duration events (tau_off = 1), alpha = 2
     model: epm
-    params: {L: 64, alpha: 2.0, events: finite, tau_off: 1.0, dt: 0.05}
+    # dt = 0.1 from the accuracy study: half the cost of 0.05, beta within its error (Measurements)
+    params: {L: 64, alpha: 2.0, events: finite, tau_off: 1.0, dt: 0.1}
     temperatures: [0, 0.001, 0.003, 0.01, 0.03]
     gdot: {logspace: [-3, -1, 5]}
     accuracy: {rel_err: 0.003, t_max: 4.0e+4}
@@ -103,9 +105,9 @@ study:
   pt_cuspy:
     knobs: {rel_err: [0.01, 0.006], dt: [0.02, 0.2], gdot_min: [3.16e-4, 1.0e-3]}
   ham_cuspy:
-    knobs: {L: [32, 96], dt: [0.05], rel_err: [0.04], sigma_min: [0.5]}
+    knobs: {L: [32, 64], dt: [0.05], abs_err: [4.0e-5], sigma_min: [0.5]}
   epm_finite:
-    knobs: {L: [32, 48], dt: [0.1], rel_err: [0.006], gdot_min: [3.16e-3]}
+    knobs: {L: [32, 48], dt: [0.05], t_max: [2.0e+4], gdot_min: [3.16e-3]}
 
 figures:
   fig01_512parab:
@@ -114,9 +116,9 @@ figures:
     psi: 0.75
     inv_alpha: 0.5
     panels: [lin, log, collapse]
-    caption: "Fig. 1: Hamiltonian model, cuspy potentials, L = 64 (paper: 512); collapse psi = 3/4, alpha = 2"
+    caption: "Fig. 1: Hamiltonian model, cuspy potentials, L = 96 (paper: 512); collapse psi = 3/4, alpha = 2"
     claim: "T = 0 follows gdot ~ (sigma - sigma_c)^(3/2) from sigma_c = 0.7142; the flow curves collapse with psi = 3/4, alpha = 2 up to T ~ 0.02"
-    deviation: "sigma_c is about 0.54 with the literal potentials (a normalisation the paper does not state); at L = 64 the T = 0 beta is below 3/2"
+    deviation: "sigma_c is about 0.54 with the literal potentials (a normalisation the paper does not state); at L = 96 the T = 0 beta is below 3/2"
   fig02_256smooth:
     kind: flow_collapse
     scenes: [ham_smooth]

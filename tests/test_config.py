@@ -98,7 +98,7 @@ def test_defaults_are_filled_in():
 
 def test_wildcards_are_formatted_never_reprs():
     points = ycfg.scene_points(ycfg.validate(CI), "pt_cuspy")
-    assert {p.value_str for p in points} == {"0.01", "0.0215443", "0.0464159", "0.1"}
+    assert {p.value_str for p in points} == {"0.01", "0.0177828", "0.0316228", "0.0562341", "0.1"}
     assert ycfg.fmt(0.1 + 0.2) == "0.3"
     assert ycfg.fmt(1e-5) == "1e-05"
 

@@ -159,7 +159,7 @@ def test_point_results_carry_their_provenance(ci_run):
     if row["stop_reason"] == "rel_err":
         assert row["rel_err"] <= row["target_rel_err"]
     flow = pd.read_parquet(ci_run / "flowcurves" / "pt_cuspy.parquet")
-    assert len(flow) == 3 * 4 and flow["T"].is_monotonic_increasing
+    assert len(flow) == 3 * 5 and flow["T"].is_monotonic_increasing
     chain = pd.read_parquet(ci_run / "points" / "ham_cuspy" / "T=0" / "sigma=0.7.parquet").iloc[0]
     assert chain["initial_state"].endswith("ham_cuspy/T=0/sigma=0.8.npz")
     assert chain["observable"] == "gdot" and {"gdot", "gdot_err", "L", "amplitude"} <= set(chain.index)
