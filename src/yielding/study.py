@@ -5,9 +5,9 @@ variant scene per knob value, every other setting kept at the scene's own (one k
 time). A knob is a key of the scene's model parameters (``L``, ``dt``, ``eps``, ``integrator``,
 ...), an accuracy key (``rel_err``, ``abs_err``, ``t_max``, ``min_eff``), or ``gdot_min`` /
 ``sigma_min`` (the lowest driving value: the scene's grid less the values below it; those
-variants' points are the scene's own, so they cost no new simulation). Each variant runs through the workflow as a scene does
-(points, flow curve, T = 0 fit, collapse fit), and :func:`table` sets their headline numbers
-beside their cost:
+variants' points are the scene's own, so they cost no new simulation). Each variant runs
+through the workflow as a scene does (points, flow curve, T = 0 fit, collapse fit), and
+:func:`table` sets their headline numbers beside their cost:
 
 - ``seconds``: the core-seconds of the variant's points (the sum of their ``wall_s``, one core
   each), and ``paper_seconds`` beside it, the scene's cost in ``config/paper.yaml`` as
