@@ -47,6 +47,8 @@ def test_each_variant_changes_its_one_knob_and_keeps_the_rest():
         ({"nope": {"knobs": {"dt": [0.1]}}}, ["study.nope", "no such scene"]),
         ({"pt_tau": {"knobs": {"dt": [0.1]}}}, ["study.pt_tau", "a theory entry"]),
         ({"pt_cuspy": {"knobs": {"dt": [0.1, 0.1]}}}, ["dt[1] = 0.1", "repeats"]),
+        ({"pt_cuspy": {"knobs": {"dt": [0.05]}}}, ["dt[0] = 0.05", "the scene's own"]),
+        ({"pt_cuspy": {"knobs": {"gdot_min": [1e-5]}}}, ["gdot_min[0] = 1e-05", "the scene's own"]),
     ],
 )
 def test_a_bad_study_entry_is_refused_with_its_key(entry, words):

@@ -56,6 +56,8 @@ def variants(config: dict) -> dict[str, dict]:
             for i, value in enumerate(values):
                 where = f"study.{base}.knobs.{knob}[{i}]"
                 variant = _vary(scene, knob, value, drive, f"config key {where} = {value!r}")
+                if variant == scene:
+                    raise ConfigError(f"config key {where} = {value!r}: the scene's own setting; a variant differs")
                 name = f"{base}{SEPARATOR}{knob}_{_slug(value)}"
                 if name in out or name in config["scenes"]:
                     raise ConfigError(f"config key {where} = {value!r}: repeats a value (variant {name})")
@@ -87,6 +89,8 @@ def _vary(scene: dict, knob: str, value, drive: str, where: str) -> dict:
         variant["accuracy"][knob] = value
     elif knob == f"{drive}_min":
         grid = [v for v in grid_values(scene[drive]) if v >= value * (1 - 1e-9)]
+        if len(grid) == len(grid_values(scene[drive])):
+            raise ConfigError(f"{where}: keeps every {drive} value, the scene's own setting; a variant differs")
         if len(grid) < MIN_POINTS:
             raise ConfigError(
                 f"{where}: leaves {len(grid)} of the scene's {drive} values; the T = 0 fit needs {MIN_POINTS}"
