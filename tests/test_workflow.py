@@ -164,7 +164,7 @@ def test_point_results_carry_their_provenance(ci_run):
     assert chain["initial_state"].endswith("ham_cuspy/T=0/sigma=0.8.npz")
     assert chain["observable"] == "gdot" and {"gdot", "gdot_err", "L", "amplitude"} <= set(chain.index)
     fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
-    assert fit["n_points"] == 4 and fit["sigma_c"] < flow.loc[flow["T"] == 0, "sigma"].min()
+    assert fit["n_points"] == 5 and fit["sigma_c"] < flow.loc[flow["T"] == 0, "sigma"].min()
 
 
 @pytest.mark.workflow
