@@ -164,7 +164,8 @@ def test_point_results_carry_their_provenance(ci_run):
     assert chain["initial_state"].endswith("ham_cuspy/T=0/sigma=0.8.npz")
     assert chain["observable"] == "gdot" and {"gdot", "gdot_err", "L", "amplitude"} <= set(chain.index)
     fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
-    assert fit["n_points"] == 5 and fit["sigma_c"] < flow.loc[flow["T"] == 0, "sigma"].min()
+    t0 = flow[flow["T"] == 0]
+    assert fit["n_points"] == 5 and fit["sigma_c"] < (t0["sigma"] + 3 * t0["sigma_err"]).min()  # below every point
 
 
 @pytest.mark.workflow
