@@ -38,9 +38,7 @@ RESULTS = config["results"]
 # The variant scenes of the accuracy study (rules in study.smk); jobs look scenes up in
 # WITH_STUDY, the default target and the summary only ever name the config's own.
 STUDY = ystudy.variants(config)
-WITH_STUDY = config | {
-    "scenes": config["scenes"] | {name: v["scene"] for name, v in STUDY.items()}
-}
+WITH_STUDY = ystudy.with_variants(config)
 # The rules' `python` is the interpreter that runs Snakemake, not whatever `python` comes first
 # on PATH (a shell function in every job's bash, before the rule's command); with
 # `--sdm conda` it is the job's conda environment's, which installs the package itself.
