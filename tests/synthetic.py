@@ -4,6 +4,7 @@ import numpy as np
 import pandas as pd
 
 ONE_SIGMA = 0.6827
+TWO_SIGMA = 0.9545
 
 
 def coverage_band(n: int, rate: float = ONE_SIGMA, z: float = 3.5) -> tuple[float, float]:

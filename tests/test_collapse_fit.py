@@ -5,7 +5,7 @@ constrain it."""
 import numpy as np
 import pandas as pd
 import pytest
-from synthetic import collapsing_curves, coverage_band, flow_table
+from synthetic import ONE_SIGMA, TWO_SIGMA, collapsing_curves, coverage_band, flow_table
 
 from yielding.analysis.collapse_fit import fit_collapse, measure, select
 
@@ -41,15 +41,21 @@ def test_fit_recovers_known_exponents_and_sigma_c(case):
 
 
 def test_bootstrap_errors_cover_the_truth_at_the_stated_rate():
-    """psi's and 1/alpha's 1-standard-error intervals hold the truth 68 % of the time; the two are
-    correlated, so the band is that of one interval a data set."""
+    """psi's and 1/alpha's intervals of one and two standard errors hold the truth 68.3 % and
+    95.4 % of the time, over 100 data sets. The two exponents are correlated, so each band is
+    that of one interval a data set, 3.5 binomial errors wide (a false failure in 4000 each).
+    Errors 1.5 times too large put the one-error coverage at 86.6 % for normal pulls (90 % here),
+    above its band; 1.5 times too small put the two-error coverage at 81.8 % (85 % here), below
+    its band (the one-error band alone would miss that: 49.5 % lies at its edge)."""
     rng = np.random.default_rng(3)
-    hits = []
-    for seed in range(30):
+    pulls = []
+    for seed in range(100):
         fit, _ = fit_collapse(select(collapsing_curves(rng, n=12, **PT_LIKE)), seed=seed, **SMALL)
-        hits += [abs(fit[k] - PT_LIKE[k]) <= fit[f"{k}_err"] for k in ("psi", "inv_alpha")]
-    lo, hi = coverage_band(len(hits) // 2)
-    assert lo <= np.mean(hits) <= hi, np.mean(hits)
+        pulls += [abs(fit[k] - PT_LIKE[k]) / fit[f"{k}_err"] for k in ("psi", "inv_alpha")]
+    for width, rate in ((1.0, ONE_SIGMA), (2.0, TWO_SIGMA)):
+        lo, hi = coverage_band(len(pulls) // 2, rate)
+        covered = np.mean(np.array(pulls) <= width)
+        assert lo <= covered <= hi, (width, covered)
 
 
 def test_a_held_sigma_c_carries_its_error_into_the_exponents():
