@@ -1,7 +1,7 @@
 """Do the fits' stated errors cover the scatter between independent reproductions?
 
-    python benchmarks/fit_coverage.py --scene pt --reproductions 12 [--out FILE.parquet]
-    python benchmarks/fit_coverage.py --scene epm --reproductions 12
+    python benchmarks/fit_coverage.py --scene pt --reproductions 12 [--jobs 2] [--out FILE.parquet]
+    python benchmarks/fit_coverage.py --scene epm --reproductions 12 --jobs 2
 
 Reproduces one cheap scene with the scene seeds 1, ..., R and fits each as the workflow does:
 the T = 0 fit, then the free collapse with sigma_c held at the T = 0 fit's (each bootstrap
@@ -19,6 +19,8 @@ of the others (68 % for honest errors).
 """
 
 import argparse
+from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 from typing import NamedTuple
 
 import numpy as np
@@ -92,10 +94,12 @@ def main() -> None:
     parser.add_argument("--scene", choices=sorted(SCENES), default="pt")
     parser.add_argument("--reproductions", type=int, default=8)
     parser.add_argument("--exact-hold", action="store_true", help="hold sigma_c without its error (as before)")
+    parser.add_argument("--jobs", type=int, default=1, help="reproductions run at once")
     parser.add_argument("--out", default="")
     args = parser.parse_args()
-    scene = SCENES[args.scene]
-    table = pd.DataFrame([reproduce(scene, seed, args.exact_hold) for seed in range(1, args.reproductions + 1)])
+    run = partial(reproduce, SCENES[args.scene], exact_hold=args.exact_hold)
+    with ProcessPoolExecutor(args.jobs) as pool:
+        table = pd.DataFrame(pool.map(run, range(1, args.reproductions + 1)))
     print(table.to_markdown(index=False, floatfmt=".4g"))
     summary = coverage(table)
     print(summary.to_markdown(index=False, floatfmt=".3g"))
