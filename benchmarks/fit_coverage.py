@@ -12,10 +12,11 @@ replica at a draw within its error; ``--exact-hold``: at the value itself). The 
 - ``epm``: instantaneous events, alpha = 2, L = 32, dt = 0.1; T = 0, 0.003, 0.01, 0.03; gdot
   1e-4 to 1e-2 (5 rates); rel_err 0.003; the T = 0 curve is flat (sigma_c, its plateau; no beta).
 
-For each estimate it prints the scatter ratio std(estimates) / median(stated error) with its
-95 % interval (chi2 law of R - 1 degrees of freedom; 1 for honest errors), and the
-leave-one-out coverage: the fraction of reproductions within one combined error of the mean
-of the others (68 % for honest errors).
+Each reproduction's row also holds the collapse's S_min and the error scale its bootstrap
+used, ``sqrt(max(1, S_min))``. For each estimate it prints the scatter ratio std(estimates) /
+median(stated error) with its 95 % interval (chi2 law of R - 1 degrees of freedom; 1 for
+honest errors), and the leave-one-out coverage: the fraction of reproductions within one
+combined error of the mean of the others (68 % for honest errors).
 """
 
 import argparse
@@ -67,8 +68,9 @@ def reproduce(scene: Scene, seed: int, exact_hold: bool = False) -> dict:
     collapse, _ = fit_collapse(select(curves), sigma_c=t0["sigma_c"], sigma_c_err=held_err, grid=15, n_boot=100,
                                boot_grid=7)  # fmt: skip
     fits = {"T0": t0, "collapse": collapse}
-    return {"seed": seed} | {f"{name}{suffix}": fits[fit][key] for name, (fit, *keys) in ESTIMATES.items()
-                             for suffix, key in zip(("", "_err"), keys, strict=True)}  # fmt: skip
+    estimates = {f"{name}{suffix}": fits[fit][key] for name, (fit, *keys) in ESTIMATES.items()
+                 for suffix, key in zip(("", "_err"), keys, strict=True)}  # fmt: skip
+    return {"seed": seed, **estimates, "S_min": collapse["S_min"], "error_scale": collapse["error_scale"]}
 
 
 def coverage(table: pd.DataFrame) -> pd.DataFrame:
