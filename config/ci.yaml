@@ -35,6 +35,7 @@ scenes:
     sigma: [0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
     accuracy: {rel_err: 0.05, abs_err: 1.0e-3, t_max: 400.0, min_eff: 10}
     seed: 5
+    disorder_samples: 2
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.7142, beta: 1.5}}
   ham_smooth:
     model: hamiltonian

@@ -14,6 +14,7 @@ scenes:
     accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
     fit_T0: {sigma_max: 0.66}
     seed: 1
+    disorder_samples: 4  # the T = 0 chain at 3 more disorder seeds: the summary's sample-to-sample spread
     # the theory's exponents (beta = psi / (1/alpha)) and the paper's values
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.7142, beta: 1.5}}
   ham_smooth:  # Fig. 2: Hamiltonian model, smooth (sinusoidal) potentials (paper: 256^2)
@@ -24,6 +25,7 @@ scenes:
     accuracy: {rel_err: 0.02, abs_err: 2.0e-5, t_max: 1.0e+4, min_eff: 200}
     fit_T0: {sigma_max: 0.15}
     seed: 2
+    disorder_samples: 4
     theory:
       psi: 1.3333333333333333
       inv_alpha: 0.6666666666666666

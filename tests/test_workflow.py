@@ -14,6 +14,7 @@ import yaml
 from conftest import ROOT, snakemake_call
 from yielding import config as ycfg
 from yielding.cli import main
+from yielding.samples import sample_scenes
 
 CONFIGS = sorted((ROOT / "config").glob("*.yaml"))
 CI_FIGURES = [
@@ -50,7 +51,10 @@ def test_every_config_dry_runs(snakemake_exe, tmp_path, config_file):
     config = ycfg.validate(yaml.safe_load(config_file.read_text()))
     for fig in config["figures"]:
         assert any(f"results/figures/{fig}.pdf" in o for o in outputs)
-    assert not any("__" in o or "results/study/" in o for o in outputs)  # the study is a target of its own
+    assert not any("results/study/" in o for o in outputs)  # the study is a target of its own
+    scenes = {o.split("/")[2] for o in outputs if o.startswith(("results/points/", "results/fits/"))}
+    samples = set(sample_scenes(config))
+    assert samples <= scenes <= set(config["scenes"]) | samples  # the disorder samples, no study variant
 
 
 def test_the_accuracy_target_asks_only_for_the_study(snakemake_exe, tmp_path):
@@ -230,6 +234,27 @@ def test_ci_run_summarises_every_theory_scene_and_the_analysis_fits(ci_run):
     assert (landscape["part"] == "grid").sum() == 9 * 9 and (landscape["part"] == "bootstrap").sum() <= 20
     fig9 = pd.read_parquet(ci_run / "figures" / "fig09_log23.parquet")
     assert list(dict.fromkeys(fig9["scene"])) == ["pt_smooth", "ham_smooth"] and set(fig9["panel"]) == {"a", "b"}
+
+
+@pytest.mark.workflow
+def test_ci_disorder_sample_reruns_the_T0_chain_and_the_summary_gives_the_spread(ci_run):
+    """config/ci.yaml's ham_cuspy has 2 disorder samples: the second is its T = 0 chain alone, at
+    disorder seed 6 (the scene's seed 5, moved by 1; the scene's own points say -1, the seed),
+    another disorder and so other strain rates where it flows; the summary's spread of two fits is
+    |a - b| / sqrt(2), the standard deviation (ddof 1) of two values."""
+    own = pd.read_parquet(ci_run / "flowcurves" / "ham_cuspy.parquet").query("T == 0").sort_values("sigma")
+    sample = pd.read_parquet(ci_run / "flowcurves" / "ham_cuspy__disorder_2.parquet").sort_values("sigma")
+    assert set(sample["T"]) == {0.0} and list(sample["sigma"]) == list(own["sigma"])
+    assert set(sample["disorder_seed"]) == {6} and set(own["disorder_seed"]) == {-1}
+    flowing = own["gdot"].to_numpy() > 0  # an arrested point is at gdot = 0 in any disorder
+    assert flowing.sum() >= 4 and (sample["gdot"].to_numpy() != own["gdot"].to_numpy())[flowing].all()
+    a, b = (pd.read_parquet(ci_run / "fits" / s / "T0.parquet").iloc[0] for s in ("ham_cuspy", "ham_cuspy__disorder_2"))
+    summary = pd.read_parquet(ci_run / "summary.parquet")
+    row = summary[(summary["table"] == "exponents") & (summary["scene"] == "ham_cuspy")].iloc[0]
+    assert row["disorder_samples"] == 2
+    assert row["sigma_c_spread"] == pytest.approx(abs(a["sigma_c"] - b["sigma_c"]) / 2**0.5)
+    assert row["beta_sample_mean"] == pytest.approx((a["beta"] + b["beta"]) / 2)
+    assert "## Disorder samples" in (ci_run / "summary.md").read_text()
 
 
 @pytest.mark.workflow

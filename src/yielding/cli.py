@@ -290,8 +290,9 @@ def cmd_estimate(args) -> None:
     records = load_records(Path(args.results) / "points")
     if args.study:
         from .study import estimate_inputs
-
-        config, records = estimate_inputs(config, records)
+    else:
+        from .samples import estimate_inputs
+    config, records = estimate_inputs(config, records)
     here, hosts = platform.node(), sorted(set(records["host"].dropna()))
     if args.speed is not None:
         speed, how = args.speed, f"speed {args.speed:g} as given"
@@ -347,10 +348,14 @@ def _read_config(path) -> dict:
 
 def cmd_check_config(args) -> None:
     config = _read_config(args.config)
+    from .samples import sample_scenes, with_samples
     from .study import point_scene, variants, with_variants
 
     n = sum(len(cfg.scene_points(config, s)) for s in config["scenes"])
     print(f"{args.config}: valid; {len(config['scenes'])} scenes, {n} points, {len(config['figures'])} figures")
+    if samples := sample_scenes(config):
+        extra = sum(len(cfg.scene_points(with_samples(config), name)) for name in samples)
+        print(f"disorder samples: {len(samples)} T = 0 chains more, {extra} points")
     if study := variants(config):
         every = with_variants(config)
         extra = sum(len(cfg.scene_points(every, name)) for name in study if point_scene(study, name) == name)
@@ -529,7 +534,8 @@ def _output_commands(sub) -> None:
         help="predict a config's cost: core-hours per scene and in all, wall time on N cores",
         description="Predict each point's wall time from the points of a run already made (--results), "
         "scaled to the config's accuracy and lattice size (yielding.cost), plus each job's start-up "
-        "measured in that run; a scene without records gets its model's bound.",
+        "measured in that run; a scene without records gets its model's bound, a disorder sample its "
+        "scene's records.",
     )
     p.add_argument("config")
     p.add_argument("--results", default="results", help="a run's results folder (its points and benchmarks)")

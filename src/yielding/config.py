@@ -202,6 +202,7 @@ def check(config: dict) -> None:
             _ordered(scene.get("fit_T0", {}), f"scenes.{name}.fit_T0", low, high)
         for key, value, why in model.check_params(scene["params"]):
             raise ConfigError(f"config key scenes.{name}.params.{key} = {value!r}: {why}")
+        _check_samples(scene, name)
     for fig, spec in config["figures"].items():
         if spec["kind"] == "collapse_quality":
             for low, high in (("gdot_min", "gdot_max"), ("sigma_min", "sigma_max")):
@@ -228,6 +229,18 @@ def check(config: dict) -> None:
     from .study import variants  # the study's variants are scenes: each is checked as one
 
     variants(config)
+
+
+def _check_samples(scene: dict, name: str) -> None:
+    """Disorder samples need quenched disorder (a ``disorder_seed`` parameter) and T = 0."""
+    K = scene.get("disorder_samples", 1)
+    if K == 1:
+        return
+    where = f"config key scenes.{name}.disorder_samples = {K}"
+    if "disorder_seed" not in model_defaults(scene["model"]):
+        raise ConfigError(f"{where}: the {scene['model']} model has no quenched disorder (no disorder_seed)")
+    if 0 not in scene["temperatures"]:
+        raise ConfigError(f"{where}: the samples rerun the T = 0 points, and the scene has none")
 
 
 def _check_analysis_figures(config: dict) -> None:

@@ -401,6 +401,16 @@ $defs:
               errors of the slope), the power law otherwise; flat: sigma_c as the low-rate
               plateau (the longest flat run from the lowest gdot), for a curve known to rise
               too little for a power law (the instantaneous EPM); power_law: always the power law
+      disorder_samples:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          how many disorder samples the T = 0 fit is made on (a model with quenched disorder:
+          hamiltonian). The scene's own points are sample 1; sample k = 2, ..., K reruns its
+          T = 0 points with the disorder seed moved by k - 1, as the scene SCENE__disorder_k,
+          and the summary sets the spread of the K fits' sigma_c and beta beside their
+          statistical errors
       theory: {$ref: "#/$defs/theory"}
     allOf:
       - if: {properties: {model: {const: pt}}}

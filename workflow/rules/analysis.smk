@@ -128,7 +128,8 @@ def figure_caption(wildcards):
 
 
 def summary_fits(wildcards):
-    """The T = 0 fits of the scenes with a theory entry, and every analysis figure's fits."""
+    """The T = 0 fits of the scenes with a theory entry and of their disorder samples, and
+    every analysis figure's fits."""
     t0 = [
         f"{RESULTS}/fits/{scene}/T0.parquet"
         for scene, spec in config["scenes"].items()
@@ -142,7 +143,7 @@ def summary_fits(wildcards):
         for path in scene_fits(spec["kind"], scene)
         if not path.endswith("_landscape.parquet")
     ]
-    return list(dict.fromkeys(t0 + shown))
+    return list(dict.fromkeys(t0 + ysamples.sample_files(config, RESULTS) + shown))
 
 
 def theories():

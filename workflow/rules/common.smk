@@ -15,6 +15,7 @@ sys.path.insert(0, str(SRC))
 import dataclasses  # noqa: E402
 import jsonschema  # noqa: E402
 import yielding.config as ycfg  # noqa: E402
+import yielding.samples as ysamples  # noqa: E402
 import yielding.study as ystudy  # noqa: E402
 
 
@@ -35,10 +36,12 @@ def _validated(config):
 
 _validated(config)
 RESULTS = config["results"]
-# The variant scenes of the accuracy study (rules in study.smk); jobs look scenes up in
-# WITH_STUDY, the default target and the summary only ever name the config's own.
+# The variant scenes of the accuracy study (rules in study.smk) and the scenes' disorder
+# samples (T = 0 points at other disorder seeds, whose T = 0 fits the summary reads); jobs
+# look scenes up in WITH_STUDY, the default target and the figures only ever name the
+# config's own.
 STUDY = ystudy.variants(config)
-WITH_STUDY = ystudy.with_variants(config)
+WITH_STUDY = ystudy.with_variants(ysamples.with_samples(config))
 # The rules' `python` is the interpreter that runs Snakemake, not whatever `python` comes first
 # on PATH (a shell function in every job's bash, before the rule's command); with
 # `--sdm conda` it is the job's conda environment's, which installs the package itself.

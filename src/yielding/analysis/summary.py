@@ -4,6 +4,8 @@ and the paper, and the constants of the master-curve and Johnson-Samwer fits."""
 import numpy as np
 import pandas as pd
 
+from ..samples import spread
+
 Z_MAX = 2.0  # theory lies inside our uncertainty when |fit - theory| <= Z_MAX standard errors (95 %)
 D2_MAX = 6.18  # the same for (psi, 1/alpha) together: 95 % region of a 2-dimensional normal law
 JS_FORMS = {"js_log": ("Johnson-Samwer, log form", ["C0", "C", "C_prime"]),
@@ -34,8 +36,10 @@ def _d2(c: pd.Series, psi: float, inv_alpha: float) -> float:
 
 
 def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
-    """One row per scene of ``theory``: the T = 0 fit (bootstrap errors), the collapse fit, the
-    theory (``beta = psi / (1/alpha)``, alpha beta = psi), the paper, and the pulls ``*_z``."""
+    """One row per scene of ``theory``: the T = 0 fit (bootstrap errors; with the spread of
+    sigma_c and beta over the scene's disorder samples, :func:`yielding.samples.spread`), the
+    collapse fit, the theory (``beta = psi / (1/alpha)``, alpha beta = psi), the paper, and the
+    pulls ``*_z``."""
     out = []
     for scene, th in theory.items():
         beta_th = th["psi"] / th["inv_alpha"]
@@ -47,6 +51,7 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
             row.update(sigma_c_T0=t0["sigma_c"], sigma_c_T0_err=t0["sigma_c_boot_err"], beta_T0=t0["beta"],
                        beta_T0_err=t0["beta_boot_err"], T0_chi2_dof=t0["chi2_dof"], T0_n_points=t0["n_points"],
                        beta_T0_z=pull(t0["beta"], t0["beta_boot_err"], beta_th))  # fmt: skip
+            row.update(spread(fits, scene))
         c = _row(fits, scene, "collapse")
         if c is not None:
             free = not c["at_bound"]  # a fit at the edge of its box constrains nothing: no pull
@@ -153,6 +158,17 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         flagged = ", ".join(e.loc[e["collapse_at_bound"].fillna(False).astype(bool), "scene"])
         lines += [f"Collapse fits with psi or 1/alpha at the edge of the searched box (box edge: the data "
                   f"do not constrain them there, and no pull is given): {flagged}.", ""]  # fmt: skip
+    if "disorder_samples" in e and (e["disorder_samples"] > 1).any():
+        d = e[e["disorder_samples"] > 1]
+        samples = {"scene": d["scene"], "disorder samples": d["disorder_samples"].astype(int)}
+        for key, digits in (("sigma_c", 4), ("beta", 3)):
+            samples[f"{key}: mean of the samples"] = [f"{m:.{digits}g}" for m in d[f"{key}_sample_mean"]]
+            samples[f"{key}: error, spread"] = [f"{a:.2g}, {b:.2g}" for a, b in
+                                                zip(d[f"{key}_T0_err"], d[f"{key}_spread"], strict=True)]  # fmt: skip
+        lines += ["## Disorder samples", "",
+                  "The T = 0 fit's statistical error (one disorder sample, the scene's own) beside the",
+                  "standard deviation of sigma_c and beta over the scene's disorder samples, and their mean:",
+                  "", pd.DataFrame(samples).to_markdown(index=False), ""]  # fmt: skip
     c = tables["constants"]
     if len(c):
         rows = []
