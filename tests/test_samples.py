@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from yielding.config import ConfigError, validate
-from yielding.samples import sample_scenes, spread, with_samples
+from yielding.samples import estimate_inputs, sample_scenes, spread, with_samples
 
 HAM = {"model": "hamiltonian", "params": {"L": 8}, "temperatures": [0, 0.01], "sigma": [0.5, 0.6, 0.7], "seed": 7}
 
@@ -66,3 +66,12 @@ def test_the_spread_is_the_samples_standard_deviation_over_its_own_samples_only(
     assert got["beta_spread"] == pytest.approx(np.sqrt(0.07)) and got["beta_sample_mean"] == pytest.approx(1.6)
     alone = spread(fits, "ham2")
     assert alone["disorder_samples"] == 1 and np.isnan(alone["sigma_c_spread"]) and alone["beta_sample_mean"] == 9.0
+
+
+def test_the_estimate_borrows_a_samples_records_from_its_scene_only_when_it_has_none():
+    config = _config(disorder_samples=3)
+    records = pd.DataFrame({"scene": ["ham", "ham", "ham__disorder_3"], "wall_s": [1.0, 2.0, 5.0]})
+    every, borrowed = estimate_inputs(config, records)
+    assert set(every["scenes"]) == {"ham", "ham__disorder_2", "ham__disorder_3"}
+    assert sorted(borrowed.loc[borrowed["scene"] == "ham__disorder_2", "wall_s"]) == [1.0, 2.0]
+    assert list(borrowed.loc[borrowed["scene"] == "ham__disorder_3", "wall_s"]) == [5.0]

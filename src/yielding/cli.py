@@ -354,7 +354,8 @@ def cmd_check_config(args) -> None:
     n = sum(len(cfg.scene_points(config, s)) for s in config["scenes"])
     print(f"{args.config}: valid; {len(config['scenes'])} scenes, {n} points, {len(config['figures'])} figures")
     if samples := sample_scenes(config):
-        extra = sum(len(cfg.scene_points(with_samples(config), name)) for name in samples)
+        every = with_samples(config)
+        extra = sum(len(cfg.scene_points(every, name)) for name in samples)
         print(f"disorder samples: {len(samples)} T = 0 chains more, {extra} points")
     if study := variants(config):
         every = with_variants(config)

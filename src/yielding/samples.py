@@ -20,21 +20,24 @@ from .study import SEPARATOR
 TAG = "disorder_"  # sample scene: SCENE__disorder_k
 
 
-def sample_scenes(config: dict) -> dict[str, dict]:
-    """``{SCENE__disorder_k: scene}`` of every scene of ``config`` with ``disorder_samples`` > 1."""
+def samples_of(name: str, scene: dict) -> dict[str, dict]:
+    """``{name__disorder_k: sample}`` of the scene ``name`` (none where ``disorder_samples`` is 1)."""
+    own = scene.get("params", {}).get("disorder_seed", -1)
+    own = scene["seed"] if own < 0 else own
     out = {}
-    for name, scene in config["scenes"].items():
-        params = scene.get("params", {})
-        own = params.get("disorder_seed", -1)
-        own = scene["seed"] if own < 0 else own
-        for k in range(2, scene.get("disorder_samples", 1) + 1):
-            sample = copy.deepcopy(scene)
-            sample["temperatures"] = [0]
-            sample["params"]["disorder_seed"] = own + k - 1
-            sample["disorder_samples"] = 1
-            sample.pop("theory", None)  # a sample is not compared with the theory on its own
-            out[f"{name}{SEPARATOR}{TAG}{k}"] = sample
+    for k in range(2, scene.get("disorder_samples", 1) + 1):
+        sample = copy.deepcopy(scene)
+        sample["temperatures"] = [0]
+        sample["params"]["disorder_seed"] = own + k - 1
+        sample["disorder_samples"] = 1
+        sample.pop("theory", None)  # a sample is not compared with the theory on its own
+        out[f"{name}{SEPARATOR}{TAG}{k}"] = sample
     return out
+
+
+def sample_scenes(config: dict) -> dict[str, dict]:
+    """The disorder samples of every scene of ``config``, as :func:`samples_of` names them."""
+    return {k: v for name, scene in config["scenes"].items() for k, v in samples_of(name, scene).items()}
 
 
 def with_samples(config: dict) -> dict:
@@ -46,9 +49,8 @@ def estimate_inputs(config: dict, records: pd.DataFrame) -> tuple[dict, pd.DataF
     """For ``yielding estimate``: the config with its disorder samples, and the records, where a
     sample without records of its own borrows its scene's (the same points at another disorder
     seed)."""
-    base = {name: name.split(SEPARATOR)[0] for name in sample_scenes(config)}
-    borrowed = [records[records["scene"] == scene].assign(scene=name) for name, scene in base.items()
-                if not (records["scene"] == name).any()]  # fmt: skip
+    borrowed = [records[records["scene"] == base].assign(scene=name) for base, scene in config["scenes"].items()
+                for name in samples_of(base, scene) if not (records["scene"] == name).any()]  # fmt: skip
     return with_samples(config), pd.concat([records, *borrowed])
 
 
