@@ -12,11 +12,12 @@ replica at a draw within its error; ``--exact-hold``: at the value itself). The 
 - ``epm``: instantaneous events, alpha = 2, L = 32, dt = 0.1; T = 0, 0.003, 0.01, 0.03; gdot
   1e-4 to 1e-2 (5 rates); rel_err 0.003; the T = 0 curve is flat (sigma_c, its plateau; no beta).
 
-Each reproduction's row also holds the collapse's S_min and the error scale its bootstrap
-used, ``sqrt(max(1, S_min))``. For each estimate it prints the scatter ratio std(estimates) /
-median(stated error) with its 95 % interval (chi2 law of R - 1 degrees of freedom; 1 for
-honest errors), and the leave-one-out coverage: the fraction of reproductions within one
-combined error of the mean of the others (68 % for honest errors).
+For each estimate it prints the scatter ratio std(estimates) / median(stated error) with its
+95 % interval (chi2 law of R - 1 degrees of freedom; 1 for honest errors), and the leave-one-out
+coverage: the fraction of reproductions within one combined error of the mean of the others
+(68 % for honest errors). Each reproduction's row also holds the collapse's S_min and the error
+scale its bootstrap used, ``sqrt(max(1, S_min))``, and its T = 0 points, whose own scatter
+ratio it prints rate by rate.
 """
 
 import argparse
@@ -26,11 +27,11 @@ from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
-from scipy.stats import chi2
 
 from yielding.analysis.collapse_fit import fit_collapse, select
 from yielding.analysis.fits import fit_t0
 from yielding.analysis.flowcurve import flow_curve
+from yielding.calibration import scatter_ratio
 from yielding.config import accuracy, model_defaults
 from yielding.io import write_parquet
 from yielding.simulate import simulate_point
@@ -70,7 +71,10 @@ def reproduce(scene: Scene, seed: int, exact_hold: bool = False) -> dict:
     fits = {"T0": t0, "collapse": collapse}
     estimates = {f"{name}{suffix}": fits[fit][key] for name, (fit, *keys) in ESTIMATES.items()
                  for suffix, key in zip(("", "_err"), keys, strict=True)}  # fmt: skip
-    return {"seed": seed, **estimates, "S_min": collapse["S_min"], "error_scale": collapse["error_scale"]}
+    points = {
+        f"T0_{k}_{j}": row[k] for j, row in enumerate(r for r in rows if r["T"] == 0) for k in ("sigma", "sigma_err")
+    }
+    return {"seed": seed, **estimates, "S_min": collapse["S_min"], "error_scale": collapse["error_scale"], **points}
 
 
 def coverage(table: pd.DataFrame) -> pd.DataFrame:
@@ -81,14 +85,20 @@ def coverage(table: pd.DataFrame) -> pd.DataFrame:
         x, err = table[name].to_numpy(float), table[f"{name}_err"].to_numpy(float)
         if not np.isfinite(x).all():
             continue  # not estimated by this scene (beta of a flat T = 0 curve)
-        ratio = np.std(x, ddof=1) / np.median(err)
-        lo, hi = (np.sqrt((R - 1) / chi2.ppf(q, R - 1)) * ratio for q in (0.975, 0.025))
+        r = scatter_ratio(x, err)
         others = (x.sum() - x) / (R - 1)
         spread_others = np.array([np.median(np.delete(err, i)) for i in range(R)]) / np.sqrt(R - 1)
         within = np.abs(x - others) <= np.sqrt(err**2 + spread_others**2)
-        out.append({"estimate": name, "mean": x.mean(), "std": np.std(x, ddof=1), "median_err": np.median(err),
-                    "ratio": ratio, "ratio_lo": lo, "ratio_hi": hi, "coverage": within.mean()})  # fmt: skip
+        out.append({"estimate": name, "mean": x.mean(), "std": r["scatter"], "median_err": np.median(err),
+                    "ratio": r["ratio"], "ratio_lo": r["ratio_low"], "ratio_hi": r["ratio_high"],
+                    "coverage": within.mean()})  # fmt: skip
     return pd.DataFrame(out)
+
+
+def point_scatter(table: pd.DataFrame, rates) -> pd.DataFrame:
+    """The T = 0 points' own scatter ratio over the reproductions, rate by rate."""
+    return pd.DataFrame([{"gdot": g} | scatter_ratio(table[f"T0_sigma_{j}"], table[f"T0_sigma_err_{j}"])
+                         for j, g in enumerate(rates)])  # fmt: skip
 
 
 def main() -> None:
@@ -102,9 +112,10 @@ def main() -> None:
     run = partial(reproduce, SCENES[args.scene], exact_hold=args.exact_hold)
     with ProcessPoolExecutor(args.jobs) as pool:
         table = pd.DataFrame(pool.map(run, range(1, args.reproductions + 1)))
-    print(table.to_markdown(index=False, floatfmt=".4g"))
-    summary = coverage(table)
-    print(summary.to_markdown(index=False, floatfmt=".3g"))
+    print(table.drop(columns=[c for c in table if c.startswith("T0_")]).to_markdown(index=False, floatfmt=".4g"))
+    print(coverage(table).to_markdown(index=False, floatfmt=".3g"))
+    columns = ["gdot", "ratio", "ratio_low", "ratio_high", "chi2_dof", "mean", "scatter"]
+    print(point_scatter(table, SCENES[args.scene].rates)[columns].to_markdown(index=False, floatfmt=".3g"))
     if args.out:
         write_parquet(table, args.out)
 
