@@ -46,7 +46,8 @@ def test_bootstrap_errors_cover_the_truth_at_the_stated_rate():
     that of one interval a data set, 3.5 binomial errors wide (a false failure in 4000 each).
     Errors 1.5 times too large put the one-error coverage at 86.6 % for normal pulls (90 % here),
     above its band; 1.5 times too small put the two-error coverage at 81.8 % (85 % here), below
-    its band (the one-error band alone would miss that: 49.5 % lies at its edge)."""
+    its band (the one-error band alone would miss that here: 55 %, against 49.5 % for normal
+    pulls, lies inside it)."""
     rng = np.random.default_rng(3)
     pulls = []
     for seed in range(100):
