@@ -6,6 +6,7 @@ yielding check-config config/config.yaml
 """
 
 import argparse
+import gc
 import hashlib
 import json
 import logging
@@ -14,14 +15,13 @@ import sys
 from pathlib import Path
 
 import jsonschema
-import pandas as pd
 import pyarrow
 
 from . import __version__, sources
 from . import config as cfg
 from .checkpoint import Checkpoint, point_key
 from .errors import NonFiniteState, Refused
-from .io import load_state, provenance, read_parquets, save_state, write_bytes, write_parquet
+from .io import load_state, provenance, read_parquets, save_state, write_bytes, write_parquet, write_record
 from .models import MODELS
 
 log = logging.getLogger("yielding")
@@ -138,12 +138,14 @@ def cmd_simulate(args) -> None:
     row["fftw_wisdom"] = wisdom[:16]  # digest of the FFT plans' wisdom, if the point's plans came from one
     if args.state_out:
         save_state(final, args.state_out)
-    write_parquet(pd.DataFrame([row]), args.out)
+    write_record(row, args.out)
     if checkpoint is not None:
         checkpoint.remove()
 
 
 def cmd_calibrate_errors(args) -> None:
+    import pandas as pd
+
     from .calibration import calibrate
 
     if args.replicas < 3:
@@ -166,6 +168,8 @@ TRAJECTORY_KEYS = {
 
 
 def cmd_trajectory(args) -> None:
+    import pandas as pd
+
     from .models import pt
     from .noise import stream
 
@@ -186,6 +190,8 @@ def cmd_aggregate(args) -> None:
 
 
 def cmd_fit_t0(args) -> None:
+    import pandas as pd
+
     from .analysis.fits import fit_t0
 
     table = pd.read_parquet(args.flowcurve)
@@ -199,6 +205,8 @@ COLLAPSE_SEARCH = {"psi_range": "psi_range", "inv_alpha_range": "inv_alpha_range
 
 
 def cmd_fit_collapse(args) -> None:
+    import pandas as pd
+
     from .analysis.collapse_fit import fit_collapse, select
 
     settings = json.loads(args.settings)
@@ -215,6 +223,8 @@ def cmd_fit_collapse(args) -> None:
 
 
 def cmd_fit_master_curve(args) -> None:
+    import pandas as pd
+
     from .analysis.master_curve import fit_master_curve, master_points
 
     fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
@@ -225,6 +235,8 @@ def cmd_fit_master_curve(args) -> None:
 
 
 def cmd_fit_johnson_samwer(args) -> None:
+    import pandas as pd
+
     from .analysis.johnson_samwer import fit_js_log, fit_js_regularised, sigma_at_gdot
 
     fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
@@ -238,6 +250,8 @@ def cmd_fit_johnson_samwer(args) -> None:
 
 
 def cmd_summary(args) -> None:
+    import pandas as pd
+
     from .analysis.summary import summary_markdown, summary_table
 
     fits = read_parquets(args.fits) if args.fits else pd.DataFrame({"scene": [], "fit": []})
@@ -364,6 +378,8 @@ def cmd_check_config(args) -> None:
 
 
 def cmd_study(args) -> None:
+    import pandas as pd
+
     from . import study
     from .figures.accuracy import accuracy
 
@@ -610,5 +626,13 @@ def main(argv=None) -> int:
     return 0
 
 
+def entry() -> None:
+    """The command line as a process of its own: :func:`main`, then an exit whose last garbage
+    collection skips the objects Numba built, which it would trace for 0.2 s of every job."""
+    status = main()
+    gc.freeze()
+    sys.exit(status)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()
