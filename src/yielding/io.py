@@ -1,7 +1,7 @@
 """Result files: atomic Parquet writes, and the provenance every result carries.
 
-A simulation job writes one record (:func:`write_record`) through pyarrow alone: pandas, half
-a second of every job's start-up, is imported only by the functions that read or write tables.
+A simulation job writes one record (:func:`write_record`) through pyarrow alone: pandas, the
+largest import of a job's start-up, is imported only by the functions that read or write tables.
 """
 
 import datetime
