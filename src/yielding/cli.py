@@ -3,6 +3,9 @@
 yielding simulate pt T=0.001 gdot=1e-3 seed=1 --out point.parquet
 yielding simulate --help            # models, parameters, defaults
 yielding check-config config/config.yaml
+
+The commands that handle tables import pandas themselves: a simulation job, which writes one
+record (:func:`yielding.io.write_record`), never imports it.
 """
 
 import argparse
@@ -628,7 +631,7 @@ def main(argv=None) -> int:
 
 def entry() -> None:
     """The command line as a process of its own: :func:`main`, then an exit whose last garbage
-    collection skips the objects Numba built, which it would trace for 0.2 s of every job."""
+    collection skips the objects Numba built, which it would otherwise trace at every job's end."""
     status = main()
     gc.freeze()
     sys.exit(status)
