@@ -108,9 +108,10 @@ def test_a_flat_curve_has_sigma_c_and_no_beta():
 
 def test_the_plateau_rule_takes_sigma_c_from_the_low_rates_only():
     """``shape: flat`` (the instantaneous EPM): a curve flat at 0.81 up to gdot = 1e-3 that
-    then rises by 10 errors a decade gives sigma_c from the flat run alone, within 3 errors of
-    0.81 (the weighted mean of the whole curve lies 10 errors above it); ``auto`` calls it a
-    power law; a curve that rises from its lowest rate is refused in one line."""
+    then rises by 10 errors a decade gives sigma_c from its three lowest rates alone, within 3
+    errors of 0.81 (the weighted mean of the whole curve lies 10 errors above it), with at
+    least the error of a mean of three (2e-4 / sqrt 3); ``auto`` calls it a power law; a curve
+    that rises from its lowest rate is refused in one line."""
     rng = np.random.default_rng(11)
     gdot = np.geomspace(1e-5, 1e-1, 9)
     err = np.full(9, 2e-4)
@@ -118,8 +119,9 @@ def test_the_plateau_rule_takes_sigma_c_from_the_low_rates_only():
     table = flow_table(0.0, gdot, 0.81 + rise + err * rng.standard_normal(9), "sigma", err)
     fit = fit_t0(table, shape="flat")
     assert fit["shape"] == "flat" and np.isnan(fit["beta"]) and fit["n_candidates"] == 9
-    assert 5 <= fit["n_points"] <= 6 and fit["gdot_max"] <= 3.2e-3
-    assert abs(fit["sigma_c"] - 0.81) < 3 * fit["sigma_c_err"] and fit["sigma_c_err"] < 2e-4
+    assert fit["n_points"] == 3 and fit["gdot_max"] == pytest.approx(gdot[2])
+    assert abs(fit["sigma_c"] - 0.81) < 3 * fit["sigma_c_err"]
+    assert 2e-4 / np.sqrt(3) * (1 - 1e-12) <= fit["sigma_c_err"] < 2e-4
     assert fit_t0(table, n_boot=10)["shape"] == "power_law"
     with pytest.raises(Refused, match="no plateau"):
         fit_t0(power_law_T0(rng, rel_err=0.003), shape="flat")

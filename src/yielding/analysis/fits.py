@@ -10,7 +10,7 @@ from ..errors import Refused
 from .least_squares import grid_guess, half_width, weighted_fit
 
 MIN_POINTS = 4
-MIN_FLAT_POINTS = 3  # a plateau is a run of at least this many points
+MIN_FLAT_POINTS = 3  # the low-rate plateau: this many lowest-rate points
 SHAPES = ("auto", "flat", "power_law")
 P_MIN = 0.05  # a run of points is described by the power law when its chi2 p-value reaches this
 N_BOOT = 400
@@ -98,13 +98,16 @@ def _flat(rows: pd.DataFrame, z: float = FLAT_Z) -> dict | None:
 
 
 def _plateau(rows: pd.DataFrame) -> dict:
-    """The low-rate limit of a T = 0 curve that rises too little for a power law: the longest
-    run of points from the lowest gdot that is flat (:func:`_flat`), of ``MIN_FLAT_POINTS`` at
-    least; sigma_c is its weighted mean, with its Birge-scaled error."""
-    for length in range(len(rows), MIN_FLAT_POINTS - 1, -1):
-        flat = _flat(rows.iloc[:length])
-        if flat is not None:
-            return {**flat, "rows": rows.iloc[:length], "rule": f"low-rate plateau, {flat['rule']}"}
+    """The low-rate limit of a T = 0 curve that rises too little for a power law: the weighted
+    mean of its ``MIN_FLAT_POINTS`` lowest-rate points, with its Birge-scaled error, if they are
+    flat (:func:`_flat`). A fixed set: a plateau whose length the data chose (the longest flat
+    run) stated errors 1.7 times smaller than its scatter over reproductions (Statistics)."""
+    if len(rows) < MIN_FLAT_POINTS:
+        raise Refused(f"T = 0 fit (shape flat): {len(rows)} flowing points; a plateau takes {MIN_FLAT_POINTS}")
+    low = rows.iloc[:MIN_FLAT_POINTS]
+    flat = _flat(low)
+    if flat is not None:
+        return {**flat, "rows": low, "rule": f"low-rate plateau, {flat['rule']}"}
     raise Refused(
         f"T = 0 fit (shape flat): sigma rises with gdot already over the lowest {MIN_FLAT_POINTS} points; "
         "no plateau to take sigma_c from"
