@@ -399,7 +399,7 @@ $defs:
             description: >
               auto: sigma_c and no beta when the candidates do not rise with gdot (within 2
               errors of the slope), the power law otherwise; flat: sigma_c as the low-rate
-              plateau (the longest flat run from the lowest gdot), for a curve known to rise
+              plateau (the weighted mean of the 3 lowest-rate points, refused if they rise), for a curve known to rise
               too little for a power law (the instantaneous EPM); power_law: always the power law
       disorder_samples:
         type: integer

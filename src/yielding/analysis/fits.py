@@ -102,9 +102,7 @@ def _plateau(rows: pd.DataFrame) -> dict:
     mean of its ``MIN_FLAT_POINTS`` lowest-rate points, with its Birge-scaled error, if they are
     flat (:func:`_flat`). A fixed set: a plateau whose length the data chose (the longest flat
     run) stated errors 1.7 times smaller than its scatter over reproductions (Statistics)."""
-    if len(rows) < MIN_FLAT_POINTS:
-        raise Refused(f"T = 0 fit (shape flat): {len(rows)} flowing points; a plateau takes {MIN_FLAT_POINTS}")
-    low = rows.iloc[:MIN_FLAT_POINTS]
+    low = rows.iloc[:MIN_FLAT_POINTS]  # fit_t0 has refused fewer than MIN_POINTS candidates
     flat = _flat(low)
     if flat is not None:
         return {**flat, "rows": low, "rule": f"low-rate plateau, {flat['rule']}"}
