@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from ...sources import njit
+from .release import _marked
 
 CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CUT: thinned
 QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch
@@ -66,27 +67,44 @@ def _activate(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, thermal, mar
 
 
 @njit(cache=True)
-def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_cut, thermal, rate, src, idx):
+def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_cut, thermal, rate, src, marks, idx):
     """A step of finite events, in one pass: the inactive sites that activate (as
     :func:`_activate` decides, the far sites' candidates met in the pass), each for a
     Geometric(1 - e^-rate) number of steps, ``ceil(E / rate)`` with E ~ Exp(1), its last step
     in ``off``; then every active site's plastic rate ``n_i sigma_i / tau`` (tau = 1) into
-    ``src``, the active sites into ``idx[:k]``. Returns ``(activations, k)``."""
+    ``src``. Returns ``(activations, active sites)``. At T = 0 the pass draws nothing, so it
+    vectorises: it marks the crossings (``marks``), whose durations are drawn after it, in
+    site order as the pass would (``idx`` is scratch)."""
     n = s.size
-    far = thermal and p_cut > 0.0
-    j = rng.geometric(p_cut) - 1 if far else n  # the next far candidate (geometric skips)
     count, k = 0, 0
+    if not thermal:
+        for i in range(n):
+            v = s[i] + load
+            new = (sy[i] - v <= 0.0) & (not active[i])
+            a = active[i] | new
+            marks[i] = new
+            src[i] = v if a else 0.0
+            count += np.int64(new)
+            k += np.int64(a)
+        if count:
+            for j in range(_marked(marks, idx)):
+                i = idx[j]
+                marks[i] = False
+                active[i] = True
+                off[i] = step + max(1, math.ceil(rng.standard_exponential() / rate)) - 1
+        return count, k
+    far = p_cut > 0.0
+    j = rng.geometric(p_cut) - 1 if far else n  # the next far candidate (geometric skips)
     for i in range(n):
         a = active[i]
         if not a:
             x = sy[i] - (s[i] + load)
             if x <= 0.0:
                 a = True
-            elif thermal:
-                if x < x_cut:
-                    a = rng.random() < _p_activate(x, T, alpha, dt)
-                elif i == j:
-                    a = rng.random() * p_cut < _p_activate(x, T, alpha, dt)
+            elif x < x_cut:
+                a = rng.random() < _p_activate(x, T, alpha, dt)
+            elif i == j:
+                a = rng.random() * p_cut < _p_activate(x, T, alpha, dt)
             if a:
                 active[i] = True
                 off[i] = step + max(1, math.ceil(rng.standard_exponential() / rate)) - 1
@@ -94,7 +112,6 @@ def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_
         if i == j:
             j += rng.geometric(p_cut)
         src[i] = s[i] + load if a else 0.0
-        idx[k] = i  # a branch-free compaction of the active sites
         k += np.int64(a)
     return count, k
 

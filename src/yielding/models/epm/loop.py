@@ -7,7 +7,7 @@ import numpy as np
 
 from ...sources import njit
 from .activation import QUIET, THERMAL, _activate, _finite_sources, _quiet_stretch
-from .release import _propagate, _renew, _sources
+from .release import _marked, _propagate, _renew, _sources
 
 RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
 RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
@@ -84,7 +84,8 @@ class _Arrays(NamedTuple):
 @njit(cache=True)
 def _plastic(m, a, rng, step, sum_s, ffts, k_finite):
     """The plastic part of step ``step``, whose activations are in ``marks`` (finite events:
-    whose ``k_finite`` sources :func:`_finite_sources` has set).
+    whose ``k_finite`` active sites :func:`_finite_sources` has set, and listed in ``idx`` here
+    only for an update in real space).
     Returns ``(sources, sum_s, ffts, ready)``; for instantaneous events the sources are the
     activations. At T = 0 with instantaneous events ``marks`` then hold the next step's
     activations, ``ready`` of them (found in the update's pass, as :func:`_activate` would:
@@ -93,13 +94,16 @@ def _plastic(m, a, rng, step, sum_s, ffts, k_finite):
     k = k_finite if m.finite else _sources(a.s, load, a.marks, m.strain, a.src, a.idx)
     ready = -1
     if k:
+        compact = not m.finite or k <= m.k_real  # finite events: the sites in idx only for a real-space update
+        if m.finite and compact:
+            _marked(a.active, a.idx)
         scale = m.dt if m.finite else 1.0
         mark = not (m.thermal or m.finite)  # the next step's activations, found in the update's pass
         nxt = load + m.v
         sum_s, fft, ready = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
                                        a.field, a.sy, a.marks, nxt, mark)  # fmt: skip
         ffts += fft
-        _renew(a.sy, a.active, a.off, a.src, a.idx, k, step, rng, m.finite, m.y_min, m.y_scale)
+        _renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, step, rng, m.finite, m.y_min, m.y_scale, a.marks)
         if not mark:
             return k, sum_s, ffts, -1
         for j in range(k):  # the sources have new thresholds
@@ -178,7 +182,8 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
         k_finite = 0
         if m.finite:
             n_new, k_finite = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
-                                              m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.idx)  # fmt: skip
+                                              m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.marks,
+                                              a.idx)  # fmt: skip
         elif ready < 0:
             n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
                               m.thermal, a.marks)  # fmt: skip

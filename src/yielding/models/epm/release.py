@@ -104,14 +104,30 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
 
 
 @njit(cache=True)
-def _renew(sy, active, off, src, idx, k, step, rng, finite, y_min, y_scale):
+def _renew(sy, active, off, src, idx, k, compact, step, rng, finite, y_min, y_scale, marks):
     """New thresholds after the update: for the sites that just released (instantaneous, and
-    their sources back to zero) or whose event ends with this step (finite)."""
-    for j in range(k):
-        i = idx[j]
-        if not finite:
+    their sources back to zero) or whose event ends with this step (finite). The sites are
+    ``idx[:k]``, or with finite events and not ``compact`` every active site, marked by a
+    vectorised pass and then drawn in site order (the same draws as a pass over ``idx``)."""
+    if not finite:
+        for j in range(k):
+            i = idx[j]
             sy[i] = y_min + y_scale * rng.standard_exponential()
             src[i] = 0.0
-        elif off[i] <= step:
-            active[i] = False
-            sy[i] = y_min + y_scale * rng.standard_exponential()
+    elif compact:
+        for j in range(k):
+            i = idx[j]
+            if off[i] <= step:
+                active[i] = False
+                sy[i] = y_min + y_scale * rng.standard_exponential()
+    else:
+        ends = 0
+        for i in range(sy.size):
+            end = active[i] & (off[i] <= step)
+            marks[i] = end
+            ends += np.int64(end)
+        if ends:
+            for j in range(_marked(marks, idx)):
+                i = idx[j]
+                marks[i] = active[i] = False
+                sy[i] = y_min + y_scale * rng.standard_exponential()
