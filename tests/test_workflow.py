@@ -49,10 +49,12 @@ def dry_run_outputs(exe, cwd, *args):
 def test_every_config_dry_runs(snakemake_exe, tmp_path, config_file):
     outputs = dry_run_outputs(snakemake_exe, tmp_path, "--configfile", str(config_file))
     config = ycfg.validate(yaml.safe_load(config_file.read_text()))
+    res = config["results"]
     for fig in config["figures"]:
-        assert any(f"results/figures/{fig}.pdf" in o for o in outputs)
-    assert not any("results/study/" in o for o in outputs)  # the study is a target of its own
-    scenes = {o.split("/")[2] for o in outputs if o.startswith(("results/points/", "results/fits/"))}
+        assert any(f"{res}/figures/{fig}.pdf" in o for o in outputs)
+    assert not any(f"{res}/study/" in o for o in outputs)  # the study is a target of its own
+    depth = res.count("/") + 2  # the scene's part of RESULTS/points/SCENE/...
+    scenes = {o.split("/")[depth] for o in outputs if o.startswith((f"{res}/points/", f"{res}/fits/"))}
     samples = set(sample_scenes(config))
     assert samples <= scenes <= set(config["scenes"]) | samples  # the disorder samples, no study variant
 
