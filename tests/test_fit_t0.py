@@ -8,6 +8,7 @@ import pytest
 from synthetic import coverage_band, flow_table, power_law_T0
 
 from yielding.analysis.fits import effective_beta, fit_t0, sigma_T0
+from yielding.analysis.master_curve import master_points
 from yielding.cli import main
 from yielding.errors import Refused
 
@@ -125,6 +126,22 @@ def test_the_plateau_rule_takes_sigma_c_from_the_low_rates_only():
     assert fit_t0(table, n_boot=10)["shape"] == "power_law"
     with pytest.raises(Refused, match="no plateau"):
         fit_t0(power_law_T0(rng, rel_err=0.003), shape="flat")
+
+
+def test_a_flat_fit_records_where_the_curve_stays_flat_and_the_master_curve_stops_there():
+    """A curve at 0.81 (within its errors) up to gdot = 1e-3 and 50 errors higher from 3.2e-3:
+    the plateau takes the three lowest rates, ``flat_gdot_max`` is 1e-3 (the longest flat run,
+    where sigma(gdot, 0) = sigma_c holds), and the master curve takes the thermal points up to
+    1e-3, not only those up to the plateau's top (1e-4) nor those above 1e-3."""
+    gdot = np.geomspace(1e-5, 1e-1, 9)
+    err = np.full(9, 2e-4)
+    wiggle = err * np.array([0.3, -0.5, 0.2, -0.1, 0.4, -0.3, 0.0, 0.0, 0.0])
+    sigma = 0.81 + wiggle + np.where(gdot > 2e-3, 50 * err, 0.0)
+    fit = fit_t0(flow_table(0.0, gdot, sigma, "sigma", err), shape="flat")
+    assert fit["gdot_max"] == pytest.approx(gdot[2]) and fit["flat_gdot_max"] == pytest.approx(gdot[4])
+    thermal = flow_table(0.01, gdot, sigma - 0.05, "sigma", err)
+    points = master_points(thermal, pd.Series(fit), 0.75, 0.5)
+    assert np.allclose(points["gdot"], gdot[:5])
 
 
 def test_a_rising_curve_is_never_called_flat():

@@ -29,7 +29,8 @@ def gdot_of_sigma(sigma, sigma_c, beta, log_A):
 
 
 def sigma_T0(gdot, fit_T0) -> np.ndarray:
-    """sigma(gdot, 0) of a scene's T = 0 fit: ``sigma_c + (gdot / A)^(1/beta)``, or sigma_c if flat."""
+    """sigma(gdot, 0) of a scene's T = 0 fit: ``sigma_c + (gdot / A)^(1/beta)``, or sigma_c if flat
+    (up to the record's ``flat_gdot_max``)."""
     if fit_T0.get("shape") == "flat":
         return np.full(np.shape(gdot), float(fit_T0["sigma_c"]))
     return sigma_of_gdot(gdot, fit_T0["sigma_c"], fit_T0["beta"], np.log(fit_T0["A"]))
@@ -110,6 +111,15 @@ def _plateau(rows: pd.DataFrame) -> dict:
         f"T = 0 fit (shape flat): sigma rises with gdot already over the lowest {MIN_FLAT_POINTS} points; "
         "no plateau to take sigma_c from"
     )
+
+
+def _flat_gdot_max(rows: pd.DataFrame) -> float:
+    """The largest gdot up to which a flat curve stays flat: the end of the longest run from the
+    lowest rate that :func:`_flat` takes (the range where sigma(gdot, 0) = sigma_c holds)."""
+    for length in range(len(rows), MIN_FLAT_POINTS, -1):
+        if _flat(rows.iloc[:length]) is not None:
+            return float(rows["gdot"].iloc[length - 1])
+    return float(rows["gdot"].iloc[MIN_FLAT_POINTS - 1])
 
 
 def _choose_run(rows: pd.DataFrame, p_min: float):
@@ -197,10 +207,12 @@ def fit_t0(
     candidates = candidates.sort_values("gdot" if measured == "sigma" else "sigma")
     if shape == "flat":
         plateau = _plateau(candidates)
-        return _flat_record(plateau, plateau["rows"], len(candidates), p_min, n_boot)
+        record = _flat_record(plateau, plateau["rows"], len(candidates), p_min, n_boot)
+        return record | {"flat_gdot_max": _flat_gdot_max(candidates)}
     flat = _flat(candidates) if shape == "auto" else None
     if flat is not None:
-        return _flat_record(flat, candidates, len(candidates), p_min, n_boot)
+        record = _flat_record(flat, candidates, len(candidates), p_min, n_boot)
+        return record | {"flat_gdot_max": record["gdot_max"]}
     (fit, model, x, _, _), rows, rule = _choose_run(candidates, p_min)
     samples = _range_bootstrap(candidates, (model, x), fit, p_min, n_boot, np.random.default_rng(seed))
     samples[:, 2] = np.exp(samples[:, 2])

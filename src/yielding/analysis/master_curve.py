@@ -19,14 +19,16 @@ def master_y(x, C, C_prime, kappa, inv_alpha):
 def master_points(table: pd.DataFrame, fit_T0, psi: float, inv_alpha: float, min_snr: float = 3.0) -> pd.DataFrame:
     """x, y and y_err of the T > 0 points, with sigma(gdot, 0) from the T = 0 fit (:func:`sigma_T0`).
 
-    Points used: 0 < gdot <= the T = 0 fit's largest gdot (no extrapolation above its range), a
-    measured gdot at least ``min_snr`` times its error. ``y_err`` is the point's own error (sigma's,
+    Points used: 0 < gdot <= the T = 0 fit's largest gdot (no extrapolation above its range; a
+    flat fit's range is where the curve stays flat, ``flat_gdot_max``), a measured gdot at least
+    ``min_snr`` times its error. ``y_err`` is the point's own error (sigma's,
     or gdot's through ``d sigma(gdot, 0) / d gdot``) over ``T^(1/alpha)``; the T = 0 fit's own
     uncertainty, common to every point, is left out.
     """
     measured = table["observable"].iloc[0]
     g = table["gdot"]
-    keep = (table["T"] > 0) & (g > 0) & (g <= fit_T0["gdot_max"])
+    top = fit_T0["flat_gdot_max"] if fit_T0.get("shape") == "flat" else fit_T0["gdot_max"]
+    keep = (table["T"] > 0) & (g > 0) & (g <= top)
     if measured == "gdot":
         keep &= g >= min_snr * table["gdot_err"]
     rows = table[keep]
