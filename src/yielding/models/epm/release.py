@@ -107,27 +107,21 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
 def _renew(sy, active, off, src, idx, k, compact, step, rng, finite, y_min, y_scale, marks):
     """New thresholds after the update: for the sites that just released (instantaneous, and
     their sources back to zero) or whose event ends with this step (finite). The sites are
-    ``idx[:k]``, or with finite events and not ``compact`` every active site, marked by a
-    vectorised pass and then drawn in site order (the same draws as a pass over ``idx``)."""
+    ``idx[:k]``; with finite events and not ``compact``, the active sites whose event ends,
+    marked by a vectorised pass and listed in site order (the same draws as a pass over all)."""
     if not finite:
         for j in range(k):
             i = idx[j]
             sy[i] = y_min + y_scale * rng.standard_exponential()
             src[i] = 0.0
-    elif compact:
-        for j in range(k):
-            i = idx[j]
-            if off[i] <= step:
-                active[i] = False
-                sy[i] = y_min + y_scale * rng.standard_exponential()
-    else:
-        ends = 0
+        return
+    if not compact:
         for i in range(sy.size):
-            end = active[i] & (off[i] <= step)
-            marks[i] = end
-            ends += np.int64(end)
-        if ends:
-            for j in range(_marked(marks, idx)):
-                i = idx[j]
-                marks[i] = active[i] = False
-                sy[i] = y_min + y_scale * rng.standard_exponential()
+            marks[i] = active[i] & (off[i] <= step)
+        k = _marked(marks, idx)
+    for j in range(k):
+        i = idx[j]
+        marks[i] = False
+        if off[i] <= step:
+            active[i] = False
+            sy[i] = y_min + y_scale * rng.standard_exponential()
