@@ -103,4 +103,5 @@ figures:
   fig11_1pla1intermedia: {kind: flow_collapse, scenes: [pt_omega], psi: 1.1, inv_alpha: 0.6}
   fig08_JS_form: {kind: js_form, scenes: [ham_smooth], gdot: [0.005, 0.01, 0.02, 0.04, 0.08]}
   fig09_log23: {kind: master_curve, scenes: [pt_smooth, ham_smooth]}
-  fig12_collapse_pt_cuspy: {kind: collapse_quality, scenes: [pt_cuspy], grid: 9, bootstrap: 20, bootstrap_grid: 5}
+  fig12_collapse_pt_cuspy:
+    {kind: collapse_quality, scenes: [pt_cuspy], grid: 9, bootstrap: 20, bootstrap_grid: 5, window_bootstrap: 10}

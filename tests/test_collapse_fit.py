@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from synthetic import ONE_SIGMA, TWO_SIGMA, collapsing_curves, coverage_band, flow_table
 
-from yielding.analysis.collapse_fit import fit_collapse, measure, select
+from yielding.analysis.collapse_fit import fit_collapse, measure, select, window_systematic, window_variants
 
 PT_LIKE = {"psi": 0.75, "inv_alpha": 0.5, "sigma_c": 0.55, "measured": "sigma"}
 HAM_LIKE = {"psi": 4 / 3, "inv_alpha": 2 / 3, "sigma_c": 0.1, "measured": "gdot"}
@@ -105,3 +105,49 @@ def test_noise_level_points_of_a_measured_gdot_are_left_out():
     table.loc[0, "gdot_err"] = table.loc[0, "gdot"]  # signal to noise 1
     assert len(select(table).T) == len(table) - 1
     assert len(select(table, min_snr=0.5).T) == len(table)
+
+
+def test_window_variants_leave_out_one_edge_each():
+    """Three curves of 16 rates: each variant drops the highest or lowest T (32 points left) or
+    the top or bottom 4 rates of each curve (36 left); with two curves, dropping a T leaves one
+    and those variants are left out."""
+    curves = select(collapsing_curves(np.random.default_rng(8), **PT_LIKE))
+    rates = np.unique(curves.imposed)
+    variants = window_variants(curves)
+    assert {k: len(v.T) for k, v in variants.items()} == {
+        "without the highest T": 32, "without the lowest T": 32,
+        "without the top imposed values": 36, "without the bottom imposed values": 36}  # fmt: skip
+    assert variants["without the highest T"].T.max() == 0.003 and variants["without the lowest T"].T.min() == 0.003
+    assert variants["without the top imposed values"].imposed.max() == rates[-5]
+    assert variants["without the bottom imposed values"].imposed.min() == rates[4]
+    two = select(collapsing_curves(np.random.default_rng(8), temps=(0.001, 0.01), **PT_LIKE))
+    assert set(window_variants(two)) == {"without the top imposed values", "without the bottom imposed values"}
+
+
+def test_window_systematic_is_the_shift_beyond_what_the_smaller_data_explain():
+    """sys^2 = mean of max(0, shift^2 - (err_v^2 - err^2)) over the variants inside the box: a
+    variant at the fit counts 0; one shifted by 0.05 with err_v^2 - err^2 = 0.03^2 counts
+    0.05^2 - 0.03^2 = 0.04^2; one shifted less than its extra error counts 0; one at the box edge
+    is left out."""
+    fit = {"psi": 0.7, "psi_err": 0.04, "inv_alpha": 0.5, "inv_alpha_err": 0.01}
+    e = np.hypot(0.04, 0.03)
+    variants = pd.DataFrame({"psi": [0.7, 0.75, 0.71, 2.5], "psi_err": [0.04, e, e, 0.01],
+                             "inv_alpha": [0.5, 0.5, 0.5, 1.0], "inv_alpha_err": [0.01] * 4,
+                             "at_bound": [False, False, False, True]})  # fmt: skip
+    sys = window_systematic(fit, variants)
+    assert sys["n_window_variants"] == 3 and sys["inv_alpha_window_sys"] == 0.0
+    assert sys["psi_window_sys"] == pytest.approx(np.sqrt(0.04**2 / 3))
+    assert np.isnan(window_systematic(fit, variants.iloc[3:])["psi_window_sys"])
+
+
+def test_a_fit_with_window_variants_records_their_fits_and_its_systematic():
+    """The variants' rows are the fits of :func:`window_variants` (the same search), and the
+    recorded systematic is :func:`window_systematic` of them."""
+    curves = select(collapsing_curves(np.random.default_rng(9), n=12, **PT_LIKE))
+    fit, table = fit_collapse(curves, window_boot=10, **SMALL)
+    rows = table[table["part"] == "window"].set_index("variant")
+    alone, _ = fit_collapse(window_variants(curves)["without the lowest T"], **{**SMALL, "n_boot": 10})
+    assert rows.loc["without the lowest T", "psi"] == alone["psi"]
+    assert rows.loc["without the lowest T", "psi_err"] == alone["psi_err"]
+    assert fit["psi_window_sys"] == window_systematic(fit, rows.reset_index())["psi_window_sys"]
+    assert len(rows) == fit["n_window_variants"] == 4

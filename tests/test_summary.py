@@ -17,7 +17,7 @@ FITS = pd.DataFrame(
          "chi2_dof": 1.2, "n_points": 6},
         {"scene": "near", "fit": "collapse", "psi": 0.70, "psi_err": 0.01, "inv_alpha": 0.49, "inv_alpha_err": 0.02,
          "beta": 0.70 / 0.49, "beta_err": 0.1, "sigma_c": 0.545, "sigma_c_err": 0.002, "psi_inv_alpha_corr": 0.0,
-         "S_min": 1.3, "theory_S": 40.0, "at_bound": False},
+         "S_min": 1.3, "theory_S": 40.0, "at_bound": False, "psi_window_sys": 0.05, "inv_alpha_window_sys": 0.0},
         {"scene": "near", "fit": "master_curve", "C": 0.7, "C_err": 0.1, "C_prime": 2.5, "C_prime_err": 0.5,
          "kappa": 0.45, "kappa_err": 0.05, "chi2": 20.0, "dof": 10, "n_points": 13},
     ]
@@ -30,6 +30,9 @@ def test_pulls_and_verdicts():
     assert e.loc["near", "psi_z"] == pytest.approx(-5.0) and not e.loc["near", "psi_consistent"]
     assert e.loc["near", "inv_alpha_consistent"]
     assert e.loc["near", "theory_d2"] == pytest.approx(25.0 + 0.25) and not e.loc["near", "psi_inv_alpha_consistent"]
+    # with the window's systematic error on the diagonal: 0.05^2 / (0.01^2 + 0.05^2) + 0.25
+    assert e.loc["near", "theory_d2_window"] == pytest.approx(0.0025 / 0.0026 + 0.25)
+    assert e.loc["near", "psi_inv_alpha_consistent_window"]
     assert e.loc["bare", "theory_beta"] == pytest.approx(2.0) and np.isnan(e.loc["bare", "psi"])
     assert e.loc["near", "paper_sigma_c"] == 0.7142 and np.isnan(e.loc["bare", "paper_beta"])
 
@@ -43,5 +46,6 @@ def test_markdown_shows_every_scene_with_its_verdicts():
     text = summary_markdown(summary_table(FITS, THEORY))
     row = next(line for line in text.splitlines() if line.startswith("| near"))
     assert "1.45 ± 0.05" in row and "yes (z = -1.0)" in row and "no (z = -5.0)" in row and "0.7142, 1.5" in row
+    assert "0.7 ± 0.01 (window ± 0.05)" in row and "no (d2 = 25.3); with the window: yes (d2 = 1.21)" in row
     assert any(line.startswith("| bare") for line in text.splitlines())
     assert "C = 0.7 ± 0.1" in text and "C = 0.61, kappa = 0.5" in text and "C' = 2.5 ± 0.5" in text

@@ -204,7 +204,8 @@ def cmd_fit_t0(args) -> None:
 
 COLLAPSE_SELECTION = ("T_max", "sigma_min", "sigma_max", "gdot_min", "gdot_max", "min_snr")
 COLLAPSE_SEARCH = {"psi_range": "psi_range", "inv_alpha_range": "inv_alpha_range", "grid": "grid",
-                   "bootstrap": "n_boot", "bootstrap_grid": "boot_grid", "seed": "seed"}  # fmt: skip
+                   "bootstrap": "n_boot", "bootstrap_grid": "boot_grid", "seed": "seed",
+                   "window_bootstrap": "window_boot"}  # fmt: skip
 
 
 def cmd_fit_collapse(args) -> None:

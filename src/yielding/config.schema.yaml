@@ -543,6 +543,14 @@ $defs:
               default: 9
               description: nodes per axis of each replica's global search
             seed: {type: integer, minimum: 0, default: 0, description: seed of the bootstrap's random stream}
+            window_bootstrap:
+              type: integer
+              minimum: 0
+              default: 50
+              description: >-
+                bootstrap replicas of each window variant (the fit without the highest or lowest T, or the
+                top or bottom quarter of the imposed values), whose shifts give the exponents' systematic
+                error from the window; 0: none
             sigma_c:
               enum: [free, T0]
               default: free

@@ -26,6 +26,7 @@ MIN_POINTS = 6
 OVERLAP_FRACTION = 0.5  # at least this fraction of the points must lie inside another curve's range
 PENALTY = 1e12
 SIGMA_C_MARGIN = 0.25  # sigma_c is searched beyond the points' sigma range by this fraction of it on each side
+WINDOW_FRACTION = 0.25  # a window variant leaves out this fraction of the imposed values (one at least) at one end
 
 
 @dataclass(frozen=True)
@@ -60,6 +61,16 @@ class Curves:
         else:
             measured = self.measured * np.exp(self.err / self.measured * z)
         return Curves(self.T, self.imposed, measured, self.err, self.measured_name)
+
+    def kept(self, keep: np.ndarray) -> "Curves | None":
+        """The points where ``keep`` holds, on curves that keep 2 or more of them; None where that
+        leaves fewer than 2 curves or 6 points (as :func:`selected_rows` refuses)."""
+        T = self.T[keep]
+        values, counts = np.unique(T, return_counts=True)
+        keep = keep & np.isin(self.T, values[counts >= MIN_PER_CURVE])
+        if len(np.unique(self.T[keep])) < MIN_TEMPERATURES or keep.sum() < MIN_POINTS:
+            return None
+        return Curves(self.T[keep], self.imposed[keep], self.measured[keep], self.err[keep], self.measured_name)
 
 
 def selected_rows(
@@ -107,6 +118,22 @@ def select(table: pd.DataFrame, **selection) -> Curves:
         rows[f"{measured}_err"].to_numpy(float),
         measured,
     )
+
+
+def window_variants(c: Curves) -> dict[str, Curves]:
+    """The fit's points less one edge of their window: the highest or the lowest temperature, the
+    top or the bottom ``WINDOW_FRACTION`` of the imposed values (one at least). A variant that
+    leaves too little to fit (:meth:`Curves.kept`) is left out."""
+    T, imposed = np.unique(c.T), np.unique(c.imposed)
+    q = max(1, int(WINDOW_FRACTION * len(imposed)))
+    masks = {
+        "without the highest T": c.T < T[-1],
+        "without the lowest T": c.T > T[0],
+        "without the top imposed values": c.imposed < imposed[-q],
+        "without the bottom imposed values": c.imposed > imposed[q - 1],
+    }
+    variants = {name: c.kept(keep) for name, keep in masks.items()}
+    return {name: v for name, v in variants.items() if v is not None}
 
 
 def scaling_variables(c: Curves, psi: float, inv_alpha: float, sigma_c: float):
@@ -234,6 +261,7 @@ def fit_collapse(
     theory: tuple[float, float] | None = None,
     sigma_c: float | None = None,
     sigma_c_err: float = 0.0,
+    window_boot: int = 0,
 ) -> tuple[dict, pd.DataFrame]:
     """Minimise S over psi in ``psi_range``, 1/alpha in ``inv_alpha_range`` and sigma_c in the
     selected points' sigma range widened by ``SIGMA_C_MARGIN`` of it on each side (sigma_c may
@@ -246,8 +274,10 @@ def fit_collapse(
 
     Uncertainties: half the central 68 % range of ``n_boot`` replicas, each the same global search
     (on a ``boot_grid`` mesh) over the points redrawn within their error bars times
-    ``sqrt(max(1, S_min))``. Returns the result (a dict) and a long table of the landscape
-    (``part = grid``) and the replicas (``part = bootstrap``).
+    ``sqrt(max(1, S_min))``. With ``window_boot > 0`` the same fit (``window_boot`` replicas) of
+    each :func:`window_variants` gives the exponents' systematic error from the window
+    (:func:`window_systematic`). Returns the result (a dict) and a long table of the landscape
+    (``part = grid``), the replicas (``part = bootstrap``) and the variants' fits (``part = window``).
     """
     n_min = overlap_minimum(c)
     lo, hi = float(c.sigma.min()), float(c.sigma.max())
@@ -272,8 +302,42 @@ def fit_collapse(
             theory_sigma_c=sigma_c,
             theory_S=value if value < PENALTY else float("nan"),
         )
-    table = pd.concat([land.assign(part="grid"), boot.assign(part="bootstrap")], ignore_index=True)
-    return result, table
+    parts = [land.assign(part="grid"), boot.assign(part="bootstrap")]
+    if window_boot > 0:
+        search = {"psi_range": psi_range, "inv_alpha_range": inv_alpha_range, "grid": grid, "n_boot": window_boot,
+                  "boot_grid": boot_grid, "seed": seed, "sigma_c": sigma_c, "sigma_c_err": sigma_c_err}  # fmt: skip
+        variants = _window_fits(c, search)
+        result.update(window_systematic(result, variants))
+        parts.append(variants.assign(part="window"))
+    return result, pd.concat(parts, ignore_index=True)
+
+
+def _window_fits(c: Curves, search: dict) -> pd.DataFrame:
+    """The fit of each of :func:`window_variants` (a row each; one that the fit refuses left out)."""
+    rows = []
+    for name, variant in window_variants(c).items():
+        try:
+            fit, _ = fit_collapse(variant, **search)
+        except Refused:
+            continue
+        rows.append({"variant": name, **{k: fit[k] for k in ("psi", "psi_err", "inv_alpha", "inv_alpha_err",
+                                                             "sigma_c", "S_min", "n_points", "at_bound")}})  # fmt: skip
+    return pd.DataFrame(rows, columns=["variant", "psi", "psi_err", "inv_alpha", "inv_alpha_err", "sigma_c", "S_min",
+                                       "n_points", "at_bound"])  # fmt: skip
+
+
+def window_systematic(fit: dict, variants: pd.DataFrame) -> dict:
+    """The exponents' systematic error from the fit's window: for p = psi, 1/alpha,
+    ``sys^2 = mean_v max(0, (p_v - p)^2 - max(0, err_v^2 - err^2))`` over the variants not at the
+    edge of the box: how far leaving out an edge moves the fit beyond what the smaller data set
+    explains (the variance of the difference of two nested estimates is ``err_v^2 - err^2``,
+    Hausman 1978). NaN without a variant."""
+    v = variants[~variants["at_bound"].astype(bool)]
+    out = {"n_window_variants": len(v)}
+    for key in ("psi", "inv_alpha"):
+        shift = (v[key] - fit[key]) ** 2 - np.maximum(0.0, v[f"{key}_err"] ** 2 - fit[f"{key}_err"] ** 2)
+        out[f"{key}_window_sys"] = float(np.sqrt(np.maximum(0.0, shift).mean())) if len(v) else float("nan")
+    return out
 
 
 def _bootstrap(c: Curves, bounds, n_min: int, scale: float, n_boot: int, grid: int, seed: int,

@@ -24,13 +24,16 @@ def _row(fits: pd.DataFrame, scene: str, fit: str) -> pd.Series | None:
     return rows.iloc[-1] if len(rows) else None
 
 
-def _d2(c: pd.Series, psi: float, inv_alpha: float) -> float:
+def _d2(c: pd.Series, psi: float, inv_alpha: float, window: bool = False) -> float:
     """Mahalanobis distance^2 of the theory's (psi, 1/alpha) from the collapse fit, with the
-    bootstrap's errors and correlation."""
+    bootstrap's errors and correlation (``window``: plus the window's systematic errors, squared,
+    on the diagonal)."""
     d = np.array([c["psi"] - psi, c["inv_alpha"] - inv_alpha])
     e, r = np.array([c["psi_err"], c["inv_alpha_err"]]), c["psi_inv_alpha_corr"]
     cov = np.outer(e, e) * np.array([[1.0, r], [r, 1.0]])
-    if not np.linalg.det(cov) > 0:
+    if window:
+        cov = cov + np.diag([c.get("psi_window_sys", np.nan), c.get("inv_alpha_window_sys", np.nan)]) ** 2
+    if not np.isfinite(cov).all() or not np.linalg.det(cov) > 0:
         return float("nan")  # no spread: the replicas all sat at one point (a corner of the box)
     return float(d @ np.linalg.solve(cov, d))
 
@@ -38,8 +41,10 @@ def _d2(c: pd.Series, psi: float, inv_alpha: float) -> float:
 def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
     """One row per scene of ``theory``: the T = 0 fit (bootstrap errors; with the spread of
     sigma_c and beta over the scene's disorder samples, :func:`yielding.samples.spread`), the
-    collapse fit, the theory (``beta = psi / (1/alpha)``, alpha beta = psi), the paper, and the
-    pulls ``*_z``."""
+    collapse fit, the theory (``beta = psi / (1/alpha)``, alpha beta = psi), the paper, the
+    pulls ``*_z``, and the joint test of (psi, 1/alpha): ``theory_d2`` with the statistical errors
+    (``psi_inv_alpha_consistent``), ``theory_d2_window`` with the window's systematic errors
+    added (``psi_inv_alpha_consistent_window``)."""
     out = []
     for scene, th in theory.items():
         beta_th = th["psi"] / th["inv_alpha"]
@@ -60,13 +65,17 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
                 row.update({key: c[key], f"{key}_err": c[f"{key}_err"], f"{key}_z": z})
             row.update(sigma_c_collapse=c["sigma_c"], sigma_c_collapse_err=c["sigma_c_err"], S_min=c["S_min"],
                        theory_S=c.get("theory_S", np.nan), collapse_at_bound=bool(c["at_bound"]),
-                       theory_d2=_d2(c, th["psi"], th["inv_alpha"]))  # fmt: skip
+                       theory_d2=_d2(c, th["psi"], th["inv_alpha"]),
+                       psi_window_sys=c.get("psi_window_sys", np.nan),
+                       inv_alpha_window_sys=c.get("inv_alpha_window_sys", np.nan),
+                       theory_d2_window=_d2(c, th["psi"], th["inv_alpha"], window=True))  # fmt: skip
         out.append(row)
     table = pd.DataFrame(out)
     for z in [k for k in table.columns if k.endswith("_z")]:
         table[z.removesuffix("_z") + "_consistent"] = table[z].abs() <= Z_MAX
     if "theory_d2" in table:
         table["psi_inv_alpha_consistent"] = table["theory_d2"] <= D2_MAX
+        table["psi_inv_alpha_consistent_window"] = table["theory_d2_window"] <= D2_MAX
     return table
 
 
@@ -115,6 +124,21 @@ def _verdict(table: pd.DataFrame, key: str) -> pd.Series:
     return table.apply(one, axis=1)
 
 
+def _joint_verdict(table: pd.DataFrame) -> pd.Series:
+    """yes/no (d2 = ...) of the statistical errors, then with the window's systematic errors."""
+
+    def one(r):
+        if bool(r.get("collapse_at_bound", False)) or not np.isfinite(r.get("theory_d2", np.nan)):
+            return "box edge" if bool(r.get("collapse_at_bound", False)) else ""
+        text = f"{'yes' if r['psi_inv_alpha_consistent'] else 'no'} (d2 = {r['theory_d2']:.3g})"
+        if np.isfinite(r.get("theory_d2_window", np.nan)):
+            text += f"; with the window: {'yes' if r['psi_inv_alpha_consistent_window'] else 'no'} " \
+                    f"(d2 = {r['theory_d2_window']:.3g})"  # fmt: skip
+        return text
+
+    return table.apply(one, axis=1)
+
+
 def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
     """The summary as Markdown: the exponents' table, then the constants'."""
     e = tables["exponents"]
@@ -123,13 +147,17 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
     def pm(key, digits=3):
         return [_pm(v, d, digits) for v, d in zip(e.get(key, nan), e.get(f"{key}_err", nan), strict=True)]
 
+    def pm_window(key):
+        return [text + (f" (window ± {w:.2g})" if np.isfinite(w) and text else "")
+                for text, w in zip(pm(key), e.get(f"{key}_window_sys", nan), strict=True)]  # fmt: skip
+
     shown = pd.DataFrame({
         "scene": e["scene"],
         "sigma_c (T = 0 fit)": pm("sigma_c_T0", 4),
         "beta (T = 0 fit)": pm("beta_T0"),
         "sigma_c (collapse)": pm("sigma_c_collapse", 4),
-        "psi": pm("psi"),
-        "1/alpha": pm("inv_alpha"),
+        "psi": pm_window("psi"),
+        "1/alpha": pm_window("inv_alpha"),
         "beta = psi alpha": pm("beta"),
         "S_min (theory)": [f"{s:.3g} ({t:.3g})" if np.isfinite(s) else "" for s, t in
                            zip(e.get("S_min", nan), e.get("theory_S", nan), strict=True)],
@@ -140,6 +168,7 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         "beta (T = 0) fits theory": _verdict(e, "beta_T0"),
         "psi fits theory": _verdict(e, "psi"),
         "1/alpha fits theory": _verdict(e, "inv_alpha"),
+        "(psi, 1/alpha) fits theory": _joint_verdict(e),
     })  # fmt: skip
     lines = [
         "# Summary: fitted exponents against the theory",
@@ -148,8 +177,12 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         "`gdot = A (sigma - sigma_c)^beta`; the collapse fit is the free (psi, 1/alpha, sigma_c) of the",
         "Houdayer-Hartmann measure S, with parabolic interpolation (about 1 for a collapse within the",
         "error bars; in brackets, S at the theory's exponents). Theory fits when it lies within",
-        f"{Z_MAX:g} standard errors, z = (fit - theory) / error;",
-        "the theory's beta is psi / (1/alpha).",
+        f"{Z_MAX:g} standard errors, z = (fit - theory) / error; (psi, 1/alpha) together when the",
+        f"squared Mahalanobis distance d2 (bootstrap errors and correlation) is at most {D2_MAX:g} (95 %),",
+        "and again with the window's systematic errors added: how far the free fit moves when one edge",
+        "of its window (the highest or lowest T, the top or bottom quarter of the imposed values) is left",
+        "out, beyond what the smaller data set explains (in brackets after psi and 1/alpha). The theory's",
+        "beta is psi / (1/alpha).",
         "",
         shown.to_markdown(index=False),
         "",
