@@ -128,7 +128,7 @@ def test_window_systematic_is_the_shift_beyond_what_the_smaller_data_explain():
     """sys^2 = mean of max(0, shift^2 - (err_v^2 - err^2)) over the variants inside the box: a
     variant at the fit counts 0; one shifted by 0.05 with err_v^2 - err^2 = 0.03^2 counts
     0.05^2 - 0.03^2 = 0.04^2; one shifted less than its extra error counts 0; one at the box edge
-    is left out."""
+    is left out. The shifts' correlation is that of (d psi, d 1/alpha) over the variants."""
     fit = {"psi": 0.7, "psi_err": 0.04, "inv_alpha": 0.5, "inv_alpha_err": 0.01}
     e = np.hypot(0.04, 0.03)
     variants = pd.DataFrame({"psi": [0.7, 0.75, 0.71, 2.5], "psi_err": [0.04, e, e, 0.01],
@@ -138,6 +138,9 @@ def test_window_systematic_is_the_shift_beyond_what_the_smaller_data_explain():
     assert sys["n_window_variants"] == 3 and sys["inv_alpha_window_sys"] == 0.0
     assert sys["psi_window_sys"] == pytest.approx(np.sqrt(0.04**2 / 3))
     assert np.isnan(window_systematic(fit, variants.iloc[3:])["psi_window_sys"])
+    # shifts along one line: their correlation is -1
+    along = variants.assign(inv_alpha=lambda v: 0.5 - 0.1 * (v["psi"] - 0.7))
+    assert window_systematic(fit, along)["psi_inv_alpha_window_corr"] == pytest.approx(-1.0)
 
 
 def test_a_fit_with_window_variants_records_their_fits_and_its_systematic():

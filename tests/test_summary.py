@@ -30,7 +30,7 @@ def test_pulls_and_verdicts():
     assert e.loc["near", "psi_z"] == pytest.approx(-5.0) and not e.loc["near", "psi_consistent"]
     assert e.loc["near", "inv_alpha_consistent"]
     assert e.loc["near", "theory_d2"] == pytest.approx(25.0 + 0.25) and not e.loc["near", "psi_inv_alpha_consistent"]
-    # with the window's systematic error on the diagonal: 0.05^2 / (0.01^2 + 0.05^2) + 0.25
+    # with the window's systematic error (uncorrelated shifts): 0.05^2 / (0.01^2 + 0.05^2) + 0.25
     assert e.loc["near", "theory_d2_window"] == pytest.approx(0.0025 / 0.0026 + 0.25)
     assert e.loc["near", "psi_inv_alpha_consistent_window"]
     assert e.loc["bare", "theory_beta"] == pytest.approx(2.0) and np.isnan(e.loc["bare", "psi"])

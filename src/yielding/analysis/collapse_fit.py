@@ -331,12 +331,16 @@ def window_systematic(fit: dict, variants: pd.DataFrame) -> dict:
     ``sys^2 = mean_v max(0, (p_v - p)^2 - max(0, err_v^2 - err^2))`` over the variants not at the
     edge of the box: how far leaving out an edge moves the fit beyond what the smaller data set
     explains (the variance of the difference of two nested estimates is ``err_v^2 - err^2``,
-    Hausman 1978). NaN without a variant."""
+    Hausman 1978), and the correlation of the two shifts ``mean(d psi d(1/alpha)) / rms rms``.
+    NaN without a variant."""
     v = variants[~variants["at_bound"].astype(bool)]
     out = {"n_window_variants": len(v)}
-    for key in ("psi", "inv_alpha"):
-        shift = (v[key] - fit[key]) ** 2 - np.maximum(0.0, v[f"{key}_err"] ** 2 - fit[f"{key}_err"] ** 2)
-        out[f"{key}_window_sys"] = float(np.sqrt(np.maximum(0.0, shift).mean())) if len(v) else float("nan")
+    shifts = {key: v[key].to_numpy(float) - fit[key] for key in ("psi", "inv_alpha")}
+    for key, d in shifts.items():
+        excess = d**2 - np.maximum(0.0, v[f"{key}_err"].to_numpy(float) ** 2 - fit[f"{key}_err"] ** 2)
+        out[f"{key}_window_sys"] = float(np.sqrt(np.maximum(0.0, excess).mean())) if len(v) else float("nan")
+    rms = np.sqrt(np.mean(shifts["psi"] ** 2) * np.mean(shifts["inv_alpha"] ** 2)) if len(v) else 0.0
+    out["psi_inv_alpha_window_corr"] = float(np.mean(shifts["psi"] * shifts["inv_alpha"]) / rms) if rms > 0 else 0.0
     return out
 
 

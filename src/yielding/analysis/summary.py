@@ -26,13 +26,15 @@ def _row(fits: pd.DataFrame, scene: str, fit: str) -> pd.Series | None:
 
 def _d2(c: pd.Series, psi: float, inv_alpha: float, window: bool = False) -> float:
     """Mahalanobis distance^2 of the theory's (psi, 1/alpha) from the collapse fit, with the
-    bootstrap's errors and correlation (``window``: plus the window's systematic errors, squared,
-    on the diagonal)."""
+    bootstrap's errors and correlation (``window``: plus the covariance of the window's systematic
+    errors, with the correlation of the variants' shifts)."""
     d = np.array([c["psi"] - psi, c["inv_alpha"] - inv_alpha])
     e, r = np.array([c["psi_err"], c["inv_alpha_err"]]), c["psi_inv_alpha_corr"]
     cov = np.outer(e, e) * np.array([[1.0, r], [r, 1.0]])
     if window:
-        cov = cov + np.diag([c.get("psi_window_sys", np.nan), c.get("inv_alpha_window_sys", np.nan)]) ** 2
+        w, r = np.array([c.get("psi_window_sys", np.nan), c.get("inv_alpha_window_sys", np.nan)]), \
+            c.get("psi_inv_alpha_window_corr", 0.0)  # fmt: skip
+        cov = cov + np.outer(w, w) * np.array([[1.0, r], [r, 1.0]])
     if not np.isfinite(cov).all() or not np.linalg.det(cov) > 0:
         return float("nan")  # no spread: the replicas all sat at one point (a corner of the box)
     return float(d @ np.linalg.solve(cov, d))
