@@ -8,7 +8,11 @@
 2. The event-driven speed-up over fixed-step at equal accuracy (instantaneous events, at
    the scenes' dt): both integrators run the same Markov chain (bit for bit at T = 0), so
    a fixed-step run to the same target takes the event-driven run's steps at the
-   fixed-step cost per step, measured from the same state.
+   fixed-step cost per step, measured from the same state. With the run's activations
+   (``steps_per_event``, ``event_us``: its time per activation), the speed-up is
+   ``steps_per_event * fixed_step_us / event_us``: an activation costs the event-driven run
+   about one fixed step's passes over the lattice, so the speed-up is bounded by the fixed
+   steps between activations.
 3. With ``--crossover`` only: an avalanche step's update by one source in real space
    against by the FFT pair, at L = 64 to 512, beside the rule the model uses.
 
@@ -105,7 +109,8 @@ def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
             per_step = seconds_per_step(fixed, 20_000)
             fixed_s = res.steps * per_step
             rows.append({"L": L, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
-                         "steps": res.steps, "event_s": event_s, "fixed_step_us": per_step * 1e6,
+                         "steps": res.steps, "steps_per_event": res.steps / system.events, "event_s": event_s,
+                         "fixed_step_us": per_step * 1e6, "event_us": event_s / system.events * 1e6,
                          "fixed_s_estimated": fixed_s, "speedup": fixed_s / event_s})  # fmt: skip
     return rows
 
