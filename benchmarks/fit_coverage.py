@@ -11,8 +11,8 @@ replica at a draw within its error; ``--exact-hold``: at the value itself). The 
   the T = 0 power law (sigma_c, beta);
 - ``epm``: instantaneous events, alpha = 2, L = 32, dt = 0.1; T = 0, 0.003, 0.01, 0.03; gdot
   1e-4 to 1e-2 (5 rates); rel_err 0.003; the T = 0 curve is flat (sigma_c, its plateau; no beta).
-- ``ham``: the Hamiltonian model, smooth potentials, L = 32, the default scene's temperatures,
-  stresses and accuracy; each reproduction a disorder sample of its own (the disorder seed is the
+- ``ham_smooth``, ``ham_cuspy``: the Hamiltonian model at L = 32, the default scene's
+  temperatures, stresses and accuracy; each reproduction a disorder sample of its own (the disorder seed is the
   seed), each T a chain from the highest stress down; the collapse's sigma_c free, as the
   workflow fits it: does the fit's error, statistical and the window's, cover the spread over
   disorder samples when its points share one sample?
@@ -54,14 +54,16 @@ class Scene(NamedTuple):
     sigma_max: float = np.inf  # the fits' largest stress
 
 
+HAM_ACCURACY = {"abs_err": 2e-5, "t_max": 1e4, "min_eff": 200}  # the default scenes'
 SCENES = {
     "pt": Scene("pt", {"potential": "cuspy", "integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3},
                 (0.0, 0.0003, 0.001, 0.003), tuple(np.logspace(-3, -1, 7)), 0.005, "auto"),
     "epm": Scene("epm", {"L": 32, "alpha": 2.0, "events": "instantaneous", "dt": 0.1},
                  (0.0, 0.003, 0.01, 0.03), tuple(np.logspace(-4, -2, 5)), 0.003, "flat"),
-    "ham": Scene("hamiltonian", {"potential": "smooth", "L": 32}, (0.0, 0.001, 0.003, 0.01),
-                 tuple(np.round(np.arange(0.16, 0.035, -0.01), 2)), 0.02, "auto",
-                 {"abs_err": 2e-5, "t_max": 1e4, "min_eff": 200}, False, 0.15),
+    "ham_smooth": Scene("hamiltonian", {"potential": "smooth", "L": 32}, (0.0, 0.001, 0.003, 0.01),
+                        tuple(np.round(np.arange(0.16, 0.035, -0.01), 2)), 0.02, "auto", HAM_ACCURACY, False, 0.15),
+    "ham_cuspy": Scene("hamiltonian", {"potential": "cuspy", "L": 32}, (0.0, 0.0001, 0.0003, 0.001, 0.003),
+                       tuple(np.round(np.arange(0.68, 0.435, -0.02), 2)), 0.02, "auto", HAM_ACCURACY, False, 0.66),
 }  # fmt: skip
 ESTIMATES = {"sigma_c": ("T0", "sigma_c", "sigma_c_boot_err"), "beta": ("T0", "beta", "beta_boot_err"),
              "psi": ("collapse", "psi", "psi_err"),

@@ -37,6 +37,11 @@ def _landscape_panel(ax, fit, land) -> list[pd.DataFrame]:
     label = (rf"fit: $\psi$ = {fit['psi']:.3g} ± {fit['psi_err']:.2g}, "
              rf"$1/\alpha$ = {fit['inv_alpha']:.3g} ± {fit['inv_alpha_err']:.2g}")  # fmt: skip
     ax.plot(fit["psi"], fit["inv_alpha"], "*", color="red", ms=12, label=label)
+    window = land[land["part"] == "window"]
+    if len(window):
+        sys = rf" (window ± {fit['psi_window_sys']:.2g}, ± {fit['inv_alpha_window_sys']:.2g})"
+        ax.plot(window["psi"], window["inv_alpha"], "D", mfc="none", color="orange", ms=6,
+                label="fits less one edge of the window" + sys)  # fmt: skip
     if "theory_psi" in fit and np.isfinite(fit["theory_psi"]):
         theory = rf"theory: $\psi$ = {fit['theory_psi']:.4g}, $1/\alpha$ = {fit['theory_inv_alpha']:.4g}"
         ax.plot(fit["theory_psi"], fit["theory_inv_alpha"], "X", color="magenta", ms=10, label=theory)
@@ -50,7 +55,8 @@ def _landscape_panel(ax, fit, land) -> list[pd.DataFrame]:
 
 def collapse_quality(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     """(a) log10 of the Houdayer-Hartmann measure S, minimised over sigma_c, over (psi, 1/alpha),
-    with the best fit, the bootstrap replicas, their 68 % and 95 % regions and the theory;
+    with the best fit, the bootstrap replicas, their 68 % and 95 % regions, the fits less one
+    edge of the window (the systematic error's variants) and the theory;
     (b) the collapse ``gdot / T^psi`` against ``(sigma - sigma_c) / T^(1/alpha)`` at the fitted
     exponents and sigma_c: the points the fit used in colour, the others grey.
 
