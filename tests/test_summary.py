@@ -49,3 +49,13 @@ def test_markdown_shows_every_scene_with_its_verdicts():
     assert "0.7 ± 0.01 (window ± 0.05)" in row and "no (d2 = 25.3); with the window: yes (d2 = 1.21)" in row
     assert any(line.startswith("| bare") for line in text.splitlines())
     assert "C = 0.7 ± 0.1" in text and "C = 0.61, kappa = 0.5" in text and "C' = 2.5 ± 0.5" in text
+
+
+def test_the_t0_pull_of_a_scene_with_disorder_samples_counts_their_spread():
+    """beta 1.45 +- 0.05 and a second sample at 1.55: spread std(1.45, 1.55) = 0.0707, so
+    z = (1.45 - 1.5) / sqrt(0.05^2 + 0.0707^2) = -0.577 (without the spread, -1.0)."""
+    sample = {**FITS.iloc[0].to_dict(), "scene": "near__disorder_2", "beta": 1.55}
+    e = summary_table(pd.concat([FITS, pd.DataFrame([sample])], ignore_index=True), THEORY)["exponents"]
+    near = e.set_index("scene").loc["near"]
+    assert near["beta_spread"] == pytest.approx(np.sqrt(0.005))
+    assert near["beta_T0_z"] == pytest.approx(-0.05 / np.hypot(0.05, np.sqrt(0.005)))

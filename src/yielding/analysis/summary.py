@@ -42,7 +42,9 @@ def _d2(c: pd.Series, psi: float, inv_alpha: float, window: bool = False) -> flo
 
 def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
     """One row per scene of ``theory``: the T = 0 fit (bootstrap errors; with the spread of
-    sigma_c and beta over the scene's disorder samples, :func:`yielding.samples.spread`), the
+    sigma_c and beta over the scene's disorder samples, :func:`yielding.samples.spread`, which
+    beta's pull counts too: ``z = (beta - theory) / sqrt(err^2 + spread^2)``, for the scene's
+    sample stands for the model at its L), the
     collapse fit, the theory (``beta = psi / (1/alpha)``, alpha beta = psi), the paper, the
     pulls ``*_z``, and the joint test of (psi, 1/alpha): ``theory_d2`` with the statistical errors
     (``psi_inv_alpha_consistent``), ``theory_d2_window`` with the window's systematic errors
@@ -56,9 +58,11 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
         t0 = _row(fits, scene, "T0")
         if t0 is not None:
             row.update(sigma_c_T0=t0["sigma_c"], sigma_c_T0_err=t0["sigma_c_boot_err"], beta_T0=t0["beta"],
-                       beta_T0_err=t0["beta_boot_err"], T0_chi2_dof=t0["chi2_dof"], T0_n_points=t0["n_points"],
-                       beta_T0_z=pull(t0["beta"], t0["beta_boot_err"], beta_th))  # fmt: skip
+                       beta_T0_err=t0["beta_boot_err"], T0_chi2_dof=t0["chi2_dof"],
+                       T0_n_points=t0["n_points"])  # fmt: skip
             row.update(spread(fits, scene))
+            samples = row["beta_spread"] if np.isfinite(row["beta_spread"]) else 0.0
+            row.update(beta_T0_z=pull(t0["beta"], np.hypot(t0["beta_boot_err"], samples), beta_th))
         c = _row(fits, scene, "collapse")
         if c is not None:
             free = not c["at_bound"]  # a fit at the edge of its box constrains nothing: no pull
@@ -179,7 +183,8 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         "`gdot = A (sigma - sigma_c)^beta`; the collapse fit is the free (psi, 1/alpha, sigma_c) of the",
         "Houdayer-Hartmann measure S, with parabolic interpolation (about 1 for a collapse within the",
         "error bars; in brackets, S at the theory's exponents). Theory fits when it lies within",
-        f"{Z_MAX:g} standard errors, z = (fit - theory) / error; (psi, 1/alpha) together when the",
+        f"{Z_MAX:g} standard errors, z = (fit - theory) / error (for the T = 0 beta of a scene with",
+        "disorder samples, the error and their spread added in quadrature); (psi, 1/alpha) together when the",
         f"squared Mahalanobis distance d2 (bootstrap errors and correlation) is at most {D2_MAX:g} (95 %),",
         "and again with the window's systematic errors added: how far the free fit moves when one edge",
         "of its window (the highest or lowest T, the top or bottom quarter of the imposed values) is left",
