@@ -11,7 +11,7 @@ from yielding.analysis.collapse_fit import fit_collapse, measure, select, window
 
 PT_LIKE = {"psi": 0.75, "inv_alpha": 0.5, "sigma_c": 0.55, "measured": "sigma"}
 HAM_LIKE = {"psi": 4 / 3, "inv_alpha": 2 / 3, "sigma_c": 0.1, "measured": "gdot"}
-SMALL = {"grid": 7, "n_boot": 20, "boot_grid": 5}
+SMALL = {"grid": 7, "n_boot": 20, "boot_grid": 5, "window_boot": 0}
 
 
 def _truth(case):
@@ -31,7 +31,8 @@ def test_measure_is_near_one_at_the_truth_and_large_away_from_it(case):
 @pytest.mark.parametrize("case", [PT_LIKE, HAM_LIKE], ids=["gdot imposed", "sigma imposed"])
 def test_fit_recovers_known_exponents_and_sigma_c(case):
     curves = select(collapsing_curves(np.random.default_rng(2), n=24, **case))
-    fit, table = fit_collapse(curves, grid=9, n_boot=30, boot_grid=7, theory=(case["psi"], case["inv_alpha"]))
+    fit, table = fit_collapse(curves, grid=9, n_boot=30, boot_grid=7, theory=(case["psi"], case["inv_alpha"]),
+                              window_boot=0)  # fmt: skip
     for key, truth in zip(("psi", "inv_alpha", "sigma_c"), _truth(case), strict=True):
         assert abs(fit[key] - truth) < 4 * fit[f"{key}_err"], (key, fit[key], fit[f"{key}_err"])
     assert fit["psi_err"] < 0.1 * case["psi"] and not fit["at_bound"]
@@ -66,7 +67,7 @@ def test_a_held_sigma_c_carries_its_error_into_the_exponents():
     and psi's error is larger than with sigma_c held exactly (its error drawn into each
     replica; with the draw removed the two are equal and the test fails)."""
     curves = select(collapsing_curves(np.random.default_rng(6), n=12, **PT_LIKE))
-    held = {"sigma_c": PT_LIKE["sigma_c"], "grid": 7, "n_boot": 60, "boot_grid": 5}
+    held = {"sigma_c": PT_LIKE["sigma_c"], "grid": 7, "n_boot": 60, "boot_grid": 5, "window_boot": 0}
     exact, _ = fit_collapse(curves, **held)
     spread, _ = fit_collapse(curves, sigma_c_err=0.01, **held)
     assert exact["sigma_c_err"] == 0.0 and 0.6 * 0.01 <= spread["sigma_c_err"] <= 1.4 * 0.01
@@ -147,7 +148,7 @@ def test_a_fit_with_window_variants_records_their_fits_and_its_systematic():
     """The variants' rows are the fits of :func:`window_variants` (the same search), and the
     recorded systematic is :func:`window_systematic` of them."""
     curves = select(collapsing_curves(np.random.default_rng(9), n=12, **PT_LIKE))
-    fit, table = fit_collapse(curves, window_boot=10, **SMALL)
+    fit, table = fit_collapse(curves, **{**SMALL, "window_boot": 10})
     rows = table[table["part"] == "window"].set_index("variant")
     alone, _ = fit_collapse(window_variants(curves)["without the lowest T"], **{**SMALL, "n_boot": 10})
     assert rows.loc["without the lowest T", "psi"] == alone["psi"]

@@ -261,7 +261,7 @@ def fit_collapse(
     theory: tuple[float, float] | None = None,
     sigma_c: float | None = None,
     sigma_c_err: float = 0.0,
-    window_boot: int = 0,
+    window_boot: int = 50,
 ) -> tuple[dict, pd.DataFrame]:
     """Minimise S over psi in ``psi_range``, 1/alpha in ``inv_alpha_range`` and sigma_c in the
     selected points' sigma range widened by ``SIGMA_C_MARGIN`` of it on each side (sigma_c may
@@ -305,7 +305,8 @@ def fit_collapse(
     parts = [land.assign(part="grid"), boot.assign(part="bootstrap")]
     if window_boot > 0:
         search = {"psi_range": psi_range, "inv_alpha_range": inv_alpha_range, "grid": grid, "n_boot": window_boot,
-                  "boot_grid": boot_grid, "seed": seed, "sigma_c": sigma_c, "sigma_c_err": sigma_c_err}  # fmt: skip
+                  "boot_grid": boot_grid, "seed": seed, "sigma_c": sigma_c, "sigma_c_err": sigma_c_err,
+                  "window_boot": 0}  # fmt: skip
         variants = _window_fits(c, search)
         result.update(window_systematic(result, variants))
         parts.append(variants.assign(part="window"))
