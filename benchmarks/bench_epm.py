@@ -15,10 +15,16 @@
    steps between activations.
 3. With ``--crossover`` only: an avalanche step's update by one source in real space
    against by the FFT pair, at L = 64 to 512, beside the rule the model uses.
+4. With ``--parts`` only: the T = 0 fixed step of item 1 against its parts, each the model's
+   own function repeated from the step's state in one compiled loop (its arrays then stay in
+   the core's cache): the activation pass with its draws, the FFT pair with the kernel's
+   multiply, the update with the sum (less the pair) and the renewal. What the parts leave of
+   the step is what they cost more inside it, where the pair has evicted their arrays.
 
     python benchmarks/bench_epm.py [--sizes 128 256 512] [--rates 1e-3 1e-4 1e-5] [--L 128]
                                    [--dt 0.1] [--rel-err 3e-3] [--temperatures 0 0.001 0.01]
     python benchmarks/bench_epm.py --crossover
+    python benchmarks/bench_epm.py --parts [--sizes 128 256 512]
 """
 
 import argparse
@@ -30,9 +36,11 @@ import pandas as pd
 import yaml
 
 from yielding.config import accuracy, model_defaults
+from yielding.eshelby import convolve
 from yielding.io import write_parquet
 from yielding.models import epm
-from yielding.models.epm import release
+from yielding.models.epm import activation, release
+from yielding.sources import njit
 from yielding.steady import run_to_steady_state
 
 DEFAULTS = model_defaults("epm")
@@ -96,6 +104,82 @@ def crossover_row(L: int) -> dict:
             "real_space_sources": epm.real_space_sources(L)}  # fmt: skip
 
 
+@njit
+def _repeat_activation(r, s, sy, active, off, step, rng, m, src, marks, idx):
+    """``r`` activation passes (:func:`activation._finite_sources`) from the same flags,
+    restored before each as :func:`_restore` does."""
+    active0, off0 = active.copy(), off.copy()
+    for _ in range(r):
+        active[:], off[:] = active0, off0
+        activation._finite_sources(s, sy, active, off, step * m.v, step, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
+                                   m.thermal, m.off_rate, src, marks, idx)  # fmt: skip
+
+
+@njit
+def _restore(r, active, off):
+    """The restoring of :func:`_repeat_activation` and :func:`_repeat_renewal` alone."""
+    active0, off0 = active.copy(), off.copy()
+    for _ in range(r):
+        active[:], off[:] = active0, off0
+
+
+@njit
+def _repeat_pair(r, plans, spectrum, kernel):
+    """``r`` FFT pairs with the kernel's multiply (:func:`convolve`)."""
+    for _ in range(r):
+        convolve(plans, spectrum, kernel)
+
+
+@njit
+def _repeat_update(r, s, src, idx, k, dt, greal, k_real, plans, spectrum, kernel, field, sy, marks):
+    """``r`` updates ``s += dt G * src`` by the FFT pair, with the sum of ``s`` (:func:`release._propagate`)."""
+    for _ in range(r):
+        release._propagate(s, src, idx, k, dt, greal, k_real, plans, spectrum, kernel, field, sy, marks, 0.0, False)
+
+
+@njit
+def _repeat_renewal(r, sy, active, off, src, idx, k, step, rng, m, marks):
+    """``r`` renewals of the events that end (:func:`release._renew`), from restored flags."""
+    active0, off0 = active.copy(), off.copy()
+    for _ in range(r):
+        active[:], off[:] = active0, off0
+        release._renew(sy, active, off, src, idx, k, False, step, rng, True, m.y_min, m.y_scale, marks)
+
+
+def parts_row(L: int) -> dict:
+    """The T = 0 fixed step of :func:`fixed_step_row` against its parts (us per step)."""
+    p = {**DEFAULTS, "L": L, "events": "finite", "dt": 0.05, "integrator": "fixed"}
+    system = epm.make_system(p, 0.0, 1.0, seed=1)
+    system.advance(4)
+    r = max(20, 2_000_000 // L**2)
+    step = seconds_per_step(system, r) * 1e6
+    m, fft, rng, step_no = system._model, system.fft, system.rng, system.steps + 1
+    s, sy, src, marks, idx = system.s.copy(), system.sy.copy(), system._src, system.marks.copy(), system._idx.copy()
+    active, off = system.active.copy(), system.off.copy()
+    k = int(active.sum())
+
+    def per(f) -> float:  # us per repetition; the first call compiles
+        f(1)
+        t = time.perf_counter()
+        f(r)
+        return (time.perf_counter() - t) / r * 1e6
+
+    restore = per(lambda n: _restore(n, active, off))
+    pair = per(lambda n: _repeat_pair(n, fft.plans, fft.spectrum_reals, fft.kernel_reals))
+    parts = {
+        "activation_us": per(lambda n: _repeat_activation(n, s, sy, active, off, step_no, rng, m, src, marks, idx))
+        - restore,
+        "pair_us": pair,
+        "update_us": per(lambda n: _repeat_update(n, s, src, idx, k, m.dt, fft.real, m.k_real, fft.plans,
+                                                  fft.spectrum_reals, fft.kernel_reals, system._field, sy, marks))
+        - pair,
+        "renewal_us": per(lambda n: _repeat_renewal(n, sy, active, off, src, idx, k, step_no, rng, m, marks)) - restore,
+    }  # fmt: skip
+    total, bare = sum(parts.values()), seconds_per(fft.fft_pair, r) * 1e6
+    return {"L": L, "step_us": step, **parts, "parts_us": total, "rest_us": step - total, "fft_pair_us": bare,
+            "step_over_pair": step / bare, "parts_over_pair": total / bare}  # fmt: skip
+
+
 def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
     rows = []
     for T in T_values:
@@ -125,7 +209,11 @@ def main():
     ap.add_argument("--temperatures", type=float, nargs="+", default=[0.0, 0.001, 0.01], help="of the speed-up runs")
     ap.add_argument("--out", default="results/benchmarks/bench_epm")
     ap.add_argument("--crossover", action="store_true", help="only the real-space / FFT crossover, at L = 64 to 512")
+    ap.add_argument("--parts", action="store_true", help="only the T = 0 fixed step against its parts")
     args = ap.parse_args()
+    if args.parts:
+        print(pd.DataFrame([parts_row(L) for L in args.sizes]).to_markdown(index=False, floatfmt=".3g"))
+        return
     if args.crossover:
         print(pd.DataFrame([crossover_row(L) for L in (64, 128, 256, 512)]).to_markdown(index=False, floatfmt=".3g"))
         return
