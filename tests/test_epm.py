@@ -99,7 +99,8 @@ def waiting_steps(sampler, x, T, alpha, dt, n, x_cut, p_cut, seed=0):
             while not activation._activate(s, sy, active, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, marks):
                 k += 1
         else:
-            k, kind = activation._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks)
+            k, kind = activation._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks,
+                                                *activation.stretch_scratch(1))  # fmt: skip
             assert kind == activation.THERMAL
         out[r] = k
     return out
@@ -135,10 +136,10 @@ def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha):
     p_cut = -math.expm1(-dt * math.exp(-activation.CUT))
     s, sy, marks = np.zeros(x.size), x.copy(), np.zeros(x.size, dtype=np.bool_)
     rng = np.random.default_rng(7)
-    ends, marked = np.empty(n, dtype=np.int64), np.zeros(x.size)
+    ends, marked, scratch = np.empty(n, dtype=np.int64), np.zeros(x.size), activation.stretch_scratch(x.size)
     for r in range(n):
         marks[:] = False
-        k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, 1000, marks)
+        k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, 1000, marks, *scratch)
         assert (
             kind == (activation.ATHERMAL if k == 75 else activation.THERMAL)
             and (kind == activation.ATHERMAL) != marks.any()
@@ -167,12 +168,13 @@ def test_event_sampler_bins_bound_their_sites():
     s, sy = rng.uniform(0.0, 0.69, 4096), 1.0 + 0.1 * rng.standard_exponential(4096)  # all below threshold
     for T, alpha, shift in [(0.01, 2.0, 0.05), (0.003, 1.5, 0.0), (0.1, 2.0, 0.2)]:
         x_cut, load = (activation.CUT * T) ** (1.0 / alpha), 0.3
-        bins, counts, edges = activation._near_bins(s, sy, load, T, alpha, x_cut, shift)
+        near_mask, listed, bins = activation.stretch_scratch(s.size)
+        m, counts, edges = activation._near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, listed, bins)
         x = sy - (s + load)
         near = x - shift < x_cut
-        assert np.array_equal(bins == edges.size, ~near)
-        assert np.array_equal(np.bincount(bins[near], minlength=edges.size), counts)
-        lo, width = edges[bins[near]], (x_cut + shift) / edges.size
+        assert np.array_equal(listed[:m], np.flatnonzero(near))
+        assert np.array_equal(np.bincount(bins[:m], minlength=edges.size), counts)
+        lo, width = edges[bins[:m]], (x_cut + shift) / edges.size
         assert np.all(lo <= x[near]) and np.all(x[near] - lo <= width * (1 + 1e-9))
         ratio = np.exp(-(np.maximum(lo, 0.0) ** alpha - x[near] ** alpha) / T)  # the bound over the hazard
         assert np.all(ratio >= 1.0) and np.all(ratio <= math.exp(0.5) * (1 + 1e-9))

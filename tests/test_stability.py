@@ -91,7 +91,9 @@ def test_event_sampler_bounds_the_site_nearest_its_threshold(alpha):
     s, sy = np.zeros(1), np.array([np.nextafter(2 * v, 1.0)])
     marks = np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(4)
-    kinds = [activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks) for _ in range(n)]
+    scratch = activation.stretch_scratch(1)
+    kinds = [activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks, *scratch)
+             for _ in range(n)]  # fmt: skip
     assert {k for k, kind in kinds if kind == activation.ATHERMAL} == {3}
     p1, p2 = (-math.expm1(-dt * math.exp(-((sy[0] - k * v) ** alpha) / T)) for k in (1, 2))
     expected = 1.0 - (1.0 - p1) * (1.0 - p2)
@@ -106,7 +108,8 @@ def test_event_sampler_at_the_lowest_temperature_waits_without_drawing():
     s, sy, marks = np.zeros(1), np.array([0.3]), np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(0)
     before = rng.bit_generator.state
-    k, kind = activation._quiet_stretch(s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks)
+    k, kind = activation._quiet_stretch(s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks,
+                                        *activation.stretch_scratch(1))  # fmt: skip
     assert (k, kind) == (10**12, activation.QUIET) and not marks.any()
     assert rng.bit_generator.state == before
 

@@ -41,8 +41,8 @@ quiet steps between avalanches exactly: the next athermal activation is ``ceil(x
 gdot dt))`` steps away, and the first thermal one is found by thinning: a site's hazard
 ``-ln(1 - p) = dt r`` is bounded, for the sites in a bin of distance to threshold, by the
 bin's nearest edge, steps are candidates under the bins' total bound, and a candidate step
-is resolved bin by bin, then site by site, in one pass each (the far sites, past ``x_cut``,
-as in a fixed step under ``p_cut``). A quiet step then costs the bins, not the sites.
+is resolved bin by bin, then site by site over the near sites, listed once a stretch (the far
+sites, past ``x_cut``, as in a fixed step under ``p_cut``). A quiet step then costs the bins, not the sites.
 Avalanches proceed step by step as in the fixed-step integrator. Where quiet runs are short
 (at high T activations come almost every step) finding a stretch costs more than stepping
 through it: the integrator then takes fixed steps, choosing by a running mean of the quiet
@@ -57,7 +57,7 @@ from ...errors import NonFiniteState
 from ...eshelby import EshelbyFFT, eshelby_kernel
 from ...noise import stream
 from ..contract import STARTUP_SECONDS, SystemBase, check_lattice
-from .activation import CUT
+from .activation import CUT, stretch_scratch
 from .loop import RUN_MIN, Counters, _Arrays, _Model, _run
 
 EVENTS = ("instantaneous", "finite")
@@ -77,7 +77,7 @@ class EPMSystem(SystemBase):
     """
 
     STATE = ("s", "sy", "active", "off", "marks", *Counters._fields[:4], "_acc", "_fill", "_quiet", "_run", "_streak")
-    SCRATCH = ("_idx",)
+    SCRATCH = ("_idx", "_near_mask", "_near", "_bins")
 
     def __init__(self, params: dict, T: float, gdot: float, rng: np.random.Generator, state=None):
         self.params = dict(params)
@@ -105,6 +105,7 @@ class EPMSystem(SystemBase):
         self.v = self.gdot * self.dt  # loading per step (mu = 1)
         self.marks = np.zeros(self.N, dtype=np.bool_)
         self._idx = np.zeros(self.N, dtype=np.int64)
+        self._near_mask, self._near, self._bins = stretch_scratch(self.N if self.event_driven else 0)
         if state is None:
             self.s = np.zeros(self.N)
             self.sy = self.y_min + self.y_scale * rng.standard_exponential(self.N)
@@ -138,8 +139,9 @@ class EPMSystem(SystemBase):
 
     def _compiled(self, n_samples: int, out: np.ndarray, max_steps: int) -> tuple[int, int]:
         fft = self.fft
-        arrays = _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._src, self._field,
-                         fft.real, fft.plans, fft.spectrum_reals, fft.kernel_reals)  # fmt: skip
+        arrays = _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._near_mask, self._near,
+                         self._bins, self._src, self._field, fft.real, fft.plans, fft.spectrum_reals,
+                         fft.kernel_reals)  # fmt: skip
         counters = Counters(self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet,
                             self._run, self._streak)  # fmt: skip
         counters, done, n_new = _run(self._model, arrays, self.rng, counters, n_samples, out, max_steps)

@@ -208,8 +208,9 @@ def _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon
 
 
 @njit(cache=True)
-def _mark_crossings(s, sy, bins, b, load, rng, T, alpha, dt, h_max, marks):
-    """One candidate step for the sites of bin ``b``, thinned under their bound ``h_max`` and
+def _mark_crossings(s, sy, near, bins, m, b, load, rng, T, alpha, dt, h_max, marks):
+    """One candidate step for the sites of bin ``b`` (of the near sites ``near[:m]``, in bins
+    ``bins[:m]``), thinned under their bound ``h_max`` and
     resolved in one pass: the first level is exponential truncated to ``[0, h_max)``; the site
     where the running sum of the hazards first exceeds it activates, and the next level lies
     an exponential above. No crossing (probability ``1 - (1 - e^-H) / (1 - e^-h_max)``, ``H``
@@ -218,8 +219,9 @@ def _mark_crossings(s, sy, bins, b, load, rng, T, alpha, dt, h_max, marks):
     level = -math.log1p(math.expm1(-h_max) * rng.random())
     acc = 0.0
     found = False
-    for i in range(s.size):
-        if bins[i] == b:
+    for j in range(m):
+        if bins[j] == b:
+            i = near[j]
             acc += _hazard(sy[i] - (s[i] + load), T, alpha, dt)
             if acc > level:
                 marks[i] = True
@@ -229,7 +231,7 @@ def _mark_crossings(s, sy, bins, b, load, rng, T, alpha, dt, h_max, marks):
 
 
 @njit(cache=True)
-def _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizon, marks):
+def _near_first(s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, dt, horizon, marks):
     """The near sites' first step with an activation within ``horizon`` (marked), or -1.
 
     Site i does not activate in step k with probability ``exp(-h_i(k))``, the hazard
@@ -262,7 +264,8 @@ def _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizo
                     h_b = counts[b] * _hazard(edges[b] - k * v, T, alpha, dt)
                     acc += h_b
                     if acc > level:
-                        found |= _mark_crossings(s, sy, bins, b, (steps0 + k) * v, rng, T, alpha, dt, h_b, marks)
+                        found |= _mark_crossings(s, sy, near, bins, m, b, (steps0 + k) * v, rng, T, alpha, dt, h_b,
+                                                 marks)  # fmt: skip
                         level = acc + rng.standard_exponential()
                 if found:
                     return k
@@ -272,32 +275,39 @@ def _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizo
 
 
 @njit(cache=True)
-def _near_bins(s, sy, load, T, alpha, x_cut, shift):
+def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
     """The sites within ``x_cut`` of their thresholds by the stretch's end, by bins of their
-    distance ``x = sy - (s + load)`` now: ``(bins, counts, edges)``, each site's bin (``nb``,
-    one past the last, for the far ones), the bins' sizes, and their lower edges (a hair
+    distance ``x = sy - (s + load)`` now: ``(m, counts, edges)``, the near sites in ``near[:m]``
+    (increasing) with their bins in ``bins[:m]``, the bins' sizes, and their lower edges (a hair
     below, for rounding). Bins are ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top =
-    x_cut + shift``: a bin's bound is within about ``e^(1/2)`` of its sites' hazards."""
-    n = s.size
+    x_cut + shift``: a bin's bound is within about ``e^(1/2)`` of its sites' hazards. The far
+    sites are :func:`_far_first`'s. One vectorised pass marks the near sites (``near_mask``),
+    which are listed eight marks at a time (:func:`_marked`) and binned."""
     x_top = x_cut + shift
     if x_top <= 0.0:  # no site is near
-        return np.zeros(n, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0)
+        return 0, np.zeros(0, dtype=np.int64), np.zeros(0)
     nb = min(4096, max(1, math.ceil(x_top * 2.0 * alpha * x_top ** (alpha - 1.0) / T)))
     inv_width = nb / x_top
-    bins = np.empty(n, dtype=np.int64)
-    for i in range(n):  # branch-free
-        x = sy[i] - (s[i] + load)
-        b = np.int64(min(nb - 1.0, max(x, 0.0) * inv_width))
-        bins[i] = nb if x - shift >= x_cut else b  # the far sites are :func:`_far_first`'s
-    counts = np.zeros((4, nb + 1), dtype=np.int64)  # four histograms: no store waits on the last
-    for i in range(n):
-        counts[i & 3, bins[i]] += 1
+    for i in range(s.size):
+        near_mask[i] = not sy[i] - (s[i] + load) - shift >= x_cut
+    m = _marked(near_mask, near)
+    counts = np.zeros((4, nb), dtype=np.int64)  # four histograms: no store waits on the last
+    for j in range(m):
+        i = near[j]
+        b = np.int64(min(nb - 1.0, max(sy[i] - (s[i] + load), 0.0) * inv_width))
+        bins[j] = b
+        counts[j & 3, b] += 1
     edges = np.arange(nb) / inv_width - 1e-12 * (1.0 + abs(load))
-    return bins, counts.sum(axis=0)[:nb], edges
+    return m, counts.sum(axis=0), edges
+
+
+def stretch_scratch(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The scratch of :func:`_quiet_stretch` for ``n`` sites: ``(near_mask, near, bins)``."""
+    return np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
 
 
 @njit(cache=True)
-def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k_max, marks):
+def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k_max, marks, near_mask, near, bins):
     """The steps until the next activation, from step ``steps0`` with no site marked (one at its
     threshold ends the stretch athermally at its first step).
 
@@ -308,6 +318,7 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
     same steps, found with the fixed-step integrator's own arithmetic (``load = steps v``).
     Thermally, the sites near their thresholds by the stretch's end (within ``x_cut``) go
     through :func:`_near_first`, the others through :func:`_far_first`; the earlier wins.
+    ``near_mask``, ``near`` and ``bins`` are scratch of one entry per site (:func:`_near_bins`).
     """
     k_a = _first_crossing(s, sy, steps0, v, k_max)
     horizon = k_max if k_a < 0 else k_a - 1
@@ -316,9 +327,9 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
         load = steps0 * v
         shift = horizon * v * (1.0 + 1e-12)  # x_i(k) >= x_i - shift for k <= horizon, a hair more for rounding
         c_far = _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon, marks)
-        bins, counts, edges = _near_bins(s, sy, load, T, alpha, x_cut, shift)
-        c_near = _near_first(s, sy, bins, counts, edges, steps0, v, rng, T, alpha, dt, horizon if c_far < 0 else c_far,
-                             marks)  # fmt: skip
+        m, counts, edges = _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins)
+        c_near = _near_first(s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, dt,
+                             horizon if c_far < 0 else c_far, marks)  # fmt: skip
         if 0 <= c_near < c_far:  # the far activation comes later: it is not this stretch's
             for i in range(n):
                 if marks[i] and sy[i] - (s[i] + load) - shift >= x_cut:

@@ -72,7 +72,10 @@ class _Arrays(NamedTuple):
     active: np.ndarray
     off: np.ndarray
     marks: np.ndarray
-    idx: np.ndarray
+    idx: np.ndarray  # scratch: the sources of a step
+    near_mask: np.ndarray  # scratch of a quiet stretch (activation.stretch_scratch)
+    near: np.ndarray
+    bins: np.ndarray
     src: np.ndarray
     field: np.ndarray
     greal: np.ndarray
@@ -158,7 +161,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
         if m.event_driven and quiet and run >= RUN_MIN and max_steps < 0:
             cap = m.sample_steps * (n_samples - done) - fill
             k, kind = _quiet_stretch(a.s, a.sy, steps, m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal,
-                                     cap, a.marks)  # fmt: skip
+                                     cap, a.marks, a.near_mask, a.near, a.bins)  # fmt: skip
             q = k if kind == QUIET else k - 1
             acc, fill, written = _record_quiet(sum_s, n, steps, q, m.v, acc, fill, m.sample_steps, out[done:])
             done += written
