@@ -41,12 +41,13 @@ quiet steps between avalanches exactly: the next athermal activation is ``ceil(x
 gdot dt))`` steps away, and the first thermal one is found by thinning: a site's hazard
 ``-ln(1 - p) = dt r`` is bounded, for the sites in a bin of distance to threshold, by the
 bin's nearest edge, steps are candidates under the bins' total bound, and a candidate step
-is resolved bin by bin, then site by site over the near sites, listed once a stretch (the far
-sites, past ``x_cut``, as in a fixed step under ``p_cut``). A quiet step then costs the bins, not the sites.
-Avalanches proceed step by step as in the fixed-step integrator. Where quiet runs are short
-(at high T activations come almost every step) finding a stretch costs more than stepping
-through it: the integrator then takes fixed steps, choosing by a running mean of the quiet
-runs it has seen, which depends on the chain's past only and so leaves its law unchanged.
+is resolved bin by bin, then site by site over the near sites, listed once a stretch (the
+far sites, past ``x_cut``, as in a fixed step under ``p_cut``). A quiet step then costs the
+bins, not the sites. Avalanches proceed step by step as in the fixed-step integrator. Where
+quiet runs are short (at high T activations come almost every step) finding a stretch costs
+more than stepping through it: the integrator then takes fixed steps, choosing by a running
+mean of the quiet runs it has seen, which depends on the chain's past only and so leaves its
+law unchanged.
 """
 
 import math
