@@ -161,23 +161,28 @@ def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha):
 
 def test_event_sampler_bins_bound_their_sites():
     """The bins of distance to threshold that the stretch sampler thins under: every near site
-    (within x_cut by the stretch's end) is in a bin whose edge lies at or below its distance,
-    within a bin's width, and whose bound is within e^(1/2) of its hazard (widths scaled with
-    T); the far sites are exactly the others."""
+    (within x_cut by the stretch's end) is listed, in order, in a bin whose edge lies at or
+    below its distance, within a bin's width, and whose bound is within e^(1/2) of its hazard
+    (widths scaled with T); a listed far site is in no bin. Few near sites (the cases at T = 0.003) and
+    many (the others) take the two listings of ``_near_bins``: both must hold this."""
     rng = np.random.default_rng(3)
     s, sy = rng.uniform(0.0, 0.69, 4096), 1.0 + 0.1 * rng.standard_exponential(4096)  # all below threshold
-    for T, alpha, shift in [(0.01, 2.0, 0.05), (0.003, 1.5, 0.0), (0.1, 2.0, 0.2)]:
+    listings = set()
+    for T, alpha, shift in [(0.01, 2.0, 0.05), (0.003, 1.5, 0.0), (0.003, 1.5, 0.03), (0.1, 2.0, 0.2)]:
         x_cut, load = (activation.CUT * T) ** (1.0 / alpha), 0.3
         near_mask, listed, bins = activation.stretch_scratch(s.size)
         m, counts, edges = activation._near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, listed, bins)
+        listings.add(m == s.size)
         x = sy - (s + load)
         near = x - shift < x_cut
-        assert np.array_equal(listed[:m], np.flatnonzero(near))
-        assert np.array_equal(np.bincount(bins[:m], minlength=edges.size), counts)
-        lo, width = edges[bins[:m]], (x_cut + shift) / edges.size
+        binned = bins[:m] < edges.size
+        assert np.array_equal(listed[:m][binned], np.flatnonzero(near)) and np.all(bins[:m][~binned] == edges.size)
+        assert np.array_equal(np.bincount(bins[:m][binned], minlength=edges.size), counts)
+        lo, width = edges[bins[:m][binned]], (x_cut + shift) / edges.size
         assert np.all(lo <= x[near]) and np.all(x[near] - lo <= width * (1 + 1e-9))
         ratio = np.exp(-(np.maximum(lo, 0.0) ** alpha - x[near] ** alpha) / T)  # the bound over the hazard
         assert np.all(ratio >= 1.0) and np.all(ratio <= math.exp(0.5) * (1 + 1e-9))
+    assert listings == {True, False}  # both listings were tested
 
 
 def test_finite_events_last_an_exponential_time():

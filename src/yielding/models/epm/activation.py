@@ -274,31 +274,47 @@ def _near_first(s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, d
     return -1
 
 
+DENSE = 0.2  # near sites above this fraction (from a probe of 64 sites): every site is binned
+
+
 @njit(cache=True)
 def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
     """The sites within ``x_cut`` of their thresholds by the stretch's end, by bins of their
-    distance ``x = sy - (s + load)`` now: ``(m, counts, edges)``, the near sites in ``near[:m]``
-    (increasing) with their bins in ``bins[:m]``, the bins' sizes, and their lower edges (a hair
+    distance ``x = sy - (s + load)`` now: ``(m, counts, edges)``, the sites ``near[:m]``
+    (increasing) with their bins ``bins[:m]``, the bins' sizes, and their lower edges (a hair
     below, for rounding). Bins are ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top =
     x_cut + shift``: a bin's bound is within about ``e^(1/2)`` of its sites' hazards. The far
-    sites are :func:`_far_first`'s. One vectorised pass marks the near sites (``near_mask``),
-    which are listed eight marks at a time (:func:`_marked`) and binned."""
+    sites are :func:`_far_first`'s. Few near sites (under ``DENSE`` of a probe) are marked by
+    one vectorised pass, listed eight marks at a time (:func:`_marked`) and binned; many, and
+    every site is binned in one branch-free pass and listed, the far ones in bin ``nb`` past
+    the last, which no candidate step resolves. Both give the same bins to the same sites."""
+    n = s.size
     x_top = x_cut + shift
     if x_top <= 0.0:  # no site is near
         return 0, np.zeros(0, dtype=np.int64), np.zeros(0)
     nb = min(4096, max(1, math.ceil(x_top * 2.0 * alpha * x_top ** (alpha - 1.0) / T)))
     inv_width = nb / x_top
-    for i in range(s.size):
-        near_mask[i] = not sy[i] - (s[i] + load) - shift >= x_cut
-    m = _marked(near_mask, near)
-    counts = np.zeros((4, nb), dtype=np.int64)  # four histograms: no store waits on the last
+    probe = 0
+    for i in range(0, n, max(1, n // 64)):
+        probe += np.int64(not sy[i] - (s[i] + load) - shift >= x_cut)
+    if probe > DENSE * min(n, 64):
+        m = n
+        for i in range(n):  # branch-free
+            x = sy[i] - (s[i] + load)
+            near[i] = i
+            bins[i] = nb if x - shift >= x_cut else np.int64(min(nb - 1.0, max(x, 0.0) * inv_width))
+    else:
+        for i in range(n):
+            near_mask[i] = not sy[i] - (s[i] + load) - shift >= x_cut
+        m = _marked(near_mask, near)
+        for j in range(m):
+            i = near[j]
+            bins[j] = np.int64(min(nb - 1.0, max(sy[i] - (s[i] + load), 0.0) * inv_width))
+    counts = np.zeros((4, nb + 1), dtype=np.int64)  # four histograms: no store waits on the last
     for j in range(m):
-        i = near[j]
-        b = np.int64(min(nb - 1.0, max(sy[i] - (s[i] + load), 0.0) * inv_width))
-        bins[j] = b
-        counts[j & 3, b] += 1
+        counts[j & 3, bins[j]] += 1
     edges = np.arange(nb) / inv_width - 1e-12 * (1.0 + abs(load))
-    return m, counts.sum(axis=0), edges
+    return m, counts.sum(axis=0)[:nb], edges
 
 
 def stretch_scratch(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
