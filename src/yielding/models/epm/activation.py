@@ -294,10 +294,10 @@ def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
         return 0, np.zeros(0, dtype=np.int64), np.zeros(0)
     nb = min(4096, max(1, math.ceil(x_top * 2.0 * alpha * x_top ** (alpha - 1.0) / T)))
     inv_width = nb / x_top
-    probe = 0
-    for i in range(0, n, max(1, n // 64)):
+    stride, probe = max(1, n // 64), 0
+    for i in range(0, n, stride):
         probe += np.int64(not sy[i] - (s[i] + load) - shift >= x_cut)
-    if probe > DENSE * min(n, 64):
+    if probe > DENSE * -(-n // stride):  # of the sites probed
         m = n
         for i in range(n):  # branch-free
             x = sy[i] - (s[i] + load)
