@@ -96,7 +96,7 @@ def crossover_row(L: int) -> dict:
 
     def update(k_real):
         release._propagate(system.s, system._src, system._idx, 1, 1.0, fft.real, k_real, fft.plans, fft.spectrum_reals,
-                       fft.kernel_reals, system._field, system.sy, system.marks, 0.0, False)  # fmt: skip
+                       fft.kernel_reals, system._field, system.sy, system.marks, 0.0, False, 0.0, 0.0)  # fmt: skip
 
     n = max(20, 2_000_000 // L**2)
     real, pair = seconds_per(lambda: update(1), n), seconds_per(lambda: update(0), n)
@@ -134,7 +134,8 @@ def _repeat_pair(r, plans, spectrum, kernel):
 def _repeat_update(r, s, src, idx, k, dt, greal, k_real, plans, spectrum, kernel, field, sy, marks):
     """``r`` updates ``s += dt G * src`` by the FFT pair, with the sum of ``s`` (:func:`release._propagate`)."""
     for _ in range(r):
-        release._propagate(s, src, idx, k, dt, greal, k_real, plans, spectrum, kernel, field, sy, marks, 0.0, False)
+        release._propagate(s, src, idx, k, dt, greal, k_real, plans, spectrum, kernel, field, sy, marks, 0.0, False,
+                           0.0, 0.0)  # fmt: skip
 
 
 @njit

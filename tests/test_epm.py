@@ -123,35 +123,38 @@ def test_arrhenius_waiting_times(alpha, sampler, path):
     assert geometric_fit_pvalue(k, p) > 1e-3  # the whole law, not only its mean
 
 
+@pytest.mark.parametrize("cap", [1000, 40])
 @pytest.mark.parametrize("alpha", [1.5, 2.0])
-def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha):
+def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha, cap):
     """Sites at several distances x_i, loaded by v a step, activate in step k with
     ``p_i(k) = 1 - exp(-dt exp(-(x_i - k v)^alpha / T))``, independently, until the nearest
-    reaches its threshold (athermally, in step 75). The stretch sampler (binned thinning, a
-    candidate step resolved bin by bin) must give the exact law of the step that ends the
-    stretch, its kind, and of which sites activate in it."""
+    reaches its threshold (athermally, in step 75) or the stretch reaches its cap. The stretch
+    sampler (binned thinning, a candidate step resolved bin by bin) must give the exact law of
+    the step that ends the stretch, its kind, and of which sites activate in it: with a long
+    cap (its horizon set by the first crossing) and a short one (within ``LOOK x_cut``: the
+    near sites are those of the cap, and the stretch ends quiet at it)."""
     T, dt, v, n = 0.02, 0.1, 2e-3, 4000
     x = np.array([0.15, 0.2, 0.21, 0.3, 0.45])
     x_cut = (activation.CUT * T) ** (1.0 / alpha)
+    assert (cap * v <= activation.LOOK * x_cut) == (cap < 75)  # the short cap takes the look-ahead
+    last, kind_last = (74, activation.ATHERMAL) if cap >= 75 else (cap, activation.QUIET)
     p_cut = -math.expm1(-dt * math.exp(-activation.CUT))
     s, sy, marks = np.zeros(x.size), x.copy(), np.zeros(x.size, dtype=np.bool_)
     rng = np.random.default_rng(7)
     ends, marked, scratch = np.empty(n, dtype=np.int64), np.zeros(x.size), activation.stretch_scratch(x.size)
     for r in range(n):
         marks[:] = False
-        k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, 1000, marks, *scratch)
-        assert (
-            kind == (activation.ATHERMAL if k == 75 else activation.THERMAL)
-            and (kind == activation.ATHERMAL) != marks.any()
-        )
-        ends[r] = k
+        k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, cap, marks, *scratch)
+        thermal = kind == activation.THERMAL
+        assert (thermal and k <= last or (k, kind) == (75 if cap >= 75 else cap, kind_last)) and thermal == marks.any()
+        ends[r] = k if thermal else last + 1
         marked += marks
-    k = np.arange(1, 75)
+    k = np.arange(1, last + 1)
     p = -np.expm1(-dt * np.exp(-(np.maximum(x[None, :] - k[:, None] * v, 0.0) ** alpha) / T))  # p_i(k)
     alive = np.concatenate(([1.0], np.cumprod(np.prod(1.0 - p, axis=1))))  # no activation before step k
-    law = np.append(alive[:-1] * (1.0 - np.prod(1.0 - p, axis=1)), alive[-1])  # ends in step 1..74, or 75
+    law = np.append(alive[:-1] * (1.0 - np.prod(1.0 - p, axis=1)), alive[-1])  # ends in step 1..last, or after
     cuts = np.searchsorted(np.cumsum(law), np.linspace(0, 1, 13)[1:-1])  # about equal-probability bins
-    edges = np.concatenate(([0], cuts + 1, [law.size]))
+    edges = np.unique(np.concatenate(([0], cuts + 1, [law.size])))
     observed = np.histogram(ends - 1, bins=edges)[0]
     expected = n * np.add.reduceat(law, edges[:-1])
     assert stats.chisquare(observed, expected).pvalue > 1e-3
@@ -159,11 +162,36 @@ def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha):
     assert np.all(np.abs(marked / n - exact) < 5 * np.sqrt(exact * (1 - exact) / n) + 1e-3)
 
 
+def test_event_sampler_finds_the_first_crossing_among_its_near_sites():
+    """With a short cap (the look-ahead), the first athermal crossing comes from the near
+    sites alone: the same step as with a long cap (a pass over all sites) and as the fixed
+    steps' arithmetic, ``sy - (s + k v) <= 0``, tried step by step, also where the crossing
+    falls on a whole step to the last bit. dt = 1e-12 makes a thermal activation within the
+    cap improbable (under 1e-9)."""
+    T, alpha, dt, v = 1e-4, 2.0, 1e-12, 1e-4
+    x_cut = (activation.CUT * T) ** (1.0 / alpha)
+    rng = np.random.default_rng(11)
+    for exact in (False, True):
+        s = rng.uniform(-0.5, 0.5, 1000)
+        sy = s + 0.3 + rng.uniform(0.0, 0.5, s.size)  # far, but for the ones below
+        sy[[17, 400]] = s[[17, 400]] + np.array([0.00935, 0.0099])
+        if exact:  # site 17 reaches its threshold at step 93 exactly
+            sy[17] = s[17] + 93 * v
+        first = next(k for k in range(1, 200) if np.any(sy - (s + k * v) <= 0.0))
+        for cap in (110, 10**6):
+            assert (cap * v <= activation.LOOK * x_cut) == (cap == 110)
+            marks = np.zeros(s.size, dtype=np.bool_)
+            k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, cap, marks,
+                                                *activation.stretch_scratch(s.size))  # fmt: skip
+            assert (k, kind) == (first, activation.ATHERMAL) and not marks.any()
+
+
 def test_event_sampler_bins_bound_their_sites():
     """The bins of distance to threshold that the stretch sampler thins under: every near site
     (within x_cut by the stretch's end) is listed, in order, in a bin whose edge lies at or
     below its distance, within a bin's width, and whose bound is within e^(1/2) of its hazard
-    (widths scaled with T); a listed far site is in no bin. Few near sites (the cases at T = 0.003) and
+    (widths scaled with T); a listed far site is in no bin; the least distance returned is
+    the least of all. Few near sites (the cases at T = 0.003) and
     many (the others) take the two listings of ``_near_bins``: both must hold this."""
     rng = np.random.default_rng(3)
     s, sy = rng.uniform(0.0, 0.69, 4096), 1.0 + 0.1 * rng.standard_exponential(4096)  # all below threshold
@@ -171,10 +199,11 @@ def test_event_sampler_bins_bound_their_sites():
     for T, alpha, shift in [(0.01, 2.0, 0.05), (0.003, 1.5, 0.0), (0.003, 1.5, 0.03), (0.1, 2.0, 0.2)]:
         x_cut, load = (activation.CUT * T) ** (1.0 / alpha), 0.3
         near_mask, listed, bins = activation.stretch_scratch(s.size)
-        m, counts, edges = activation._near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, listed, bins)
+        m, counts, edges, x_min = activation._near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, listed, bins)
         listings.add(m == s.size)
         x = sy - (s + load)
         near = x - shift < x_cut
+        assert x_min == x[listed[:m]].min() == x.min()  # the nearest site is listed: it gives the first crossing
         binned = bins[:m] < edges.size
         assert np.array_equal(listed[:m][binned], np.flatnonzero(near)) and np.all(bins[:m][~binned] == edges.size)
         assert np.array_equal(np.bincount(bins[:m][binned], minlength=edges.size), counts)
@@ -283,7 +312,7 @@ def test_real_space_and_fft_updates_agree():
         fft = system.fft
         total, used_fft, marked = release._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
                                                  fft.spectrum_reals, fft.kernel_reals, system._field, sy, marks,
-                                                 load, True)  # fmt: skip
+                                                 load, True, math.fsum(s), fft.real.sum())  # fmt: skip
         assert used_fft == (k_real == 0) and total == pytest.approx(math.fsum(s), abs=1e-12)
         # the pass marks the sites at threshold at `load`, as the activation step would
         assert np.array_equal(marks, sy - (s + load) <= 0.0) and marked == marks.sum() > 0

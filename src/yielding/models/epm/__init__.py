@@ -43,11 +43,15 @@ gdot dt))`` steps away, and the first thermal one is found by thinning: a site's
 bin's nearest edge, steps are candidates under the bins' total bound, and a candidate step
 is resolved bin by bin, then site by site over the near sites, listed once a stretch (the
 far sites, past ``x_cut``, as in a fixed step under ``p_cut``). A quiet step then costs the
-bins, not the sites. Avalanches proceed step by step as in the fixed-step integrator. Where
-quiet runs are short (at high T activations come almost every step) finding a stretch costs
-more than stepping through it: the integrator then takes fixed steps, choosing by a running
-mean of the quiet runs it has seen, which depends on the chain's past only and so leaves its
-law unchanged.
+bins, not the sites. At T > 0 a stretch looks ahead at most ``AHEAD`` mean quiet runs (or
+twice the current one); where that is within ``LOOK x_cut`` of loading, every site that can
+cross within it is a near site, so the near sites' least distance gives the athermal
+crossing without a pass over all sites, and a stretch that reaches its cap ends quiet, the
+next starting where it stopped (each step's law unchanged). Avalanches proceed step by
+step as in the fixed-step integrator. Where quiet runs are short (at high T activations come
+almost every step) finding a stretch costs more than stepping through it: the integrator
+then takes fixed steps, choosing by a running mean of the quiet runs it has seen, which
+depends on the chain's past only and so leaves its law unchanged.
 """
 
 import math
@@ -128,7 +132,7 @@ class EPMSystem(SystemBase):
         self._run, self._streak = float(RUN_MIN), 0  # quiet runs: their running mean, the current one
         self._model = _Model(self.T, self.alpha, self.dt, self.x_cut, self.p_cut, self.thermal, self.finite,
                              self.event_driven, self.strain, self.y_min, self.y_scale, self.off_rate, self.v,
-                             real_space_sources(L), self.sample_steps)  # fmt: skip
+                             real_space_sources(L), float(self.fft.real.sum()), self.sample_steps)  # fmt: skip
 
     @property
     def load(self) -> float:

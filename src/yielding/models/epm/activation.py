@@ -13,6 +13,7 @@ from .release import _marked
 
 CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CUT: thinned
 QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch
+LOOK = 0.25  # a stretch capped within LOOK x_cut of loading finds its first crossing among its near sites
 
 
 @njit(cache=True, inline="always")
@@ -158,13 +159,16 @@ def _any_crossing(s, sy, load):
 
 
 @njit(cache=True)
-def _first_crossing(s, sy, steps0, v, k_max):
+def _first_crossing(s, sy, steps0, v, k_max, x_min):
     """The first step after ``steps0`` at which a site reaches its threshold with the
     fixed-step arithmetic (``sy_i - (s_i + (steps0 + k) v) <= 0``), or -1 past ``k_max``:
-    ``ceil(x_min / v)`` from one pass for ``x_min``, tested site by site only where
-    ``x_min / v`` lies within rounding of a whole step."""
+    ``ceil(x_min / v)`` from the least distance ``x_min`` (at ``steps0 v``, of every site that
+    may cross within ``k_max``), tested site by site only where ``x_min / v`` lies within
+    rounding of a whole step. A site at its threshold already (``x_min <= 0``) crosses in the
+    first step, also without loading (v = 0)."""
     load = steps0 * v
-    x_min = _min_distance(s, sy, load)
+    if x_min <= 0.0:
+        return 1 if k_max >= 1 else -1
     if not (v > 0.0 and x_min / v < k_max):
         return -1
     r = x_min / v
@@ -280,18 +284,19 @@ DENSE = 0.2  # near sites above this fraction (from a probe of 64 sites): every 
 @njit(cache=True)
 def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
     """The sites within ``x_cut`` of their thresholds by the stretch's end, by bins of their
-    distance ``x = sy - (s + load)`` now: ``(m, counts, edges)``, the sites ``near[:m]``
-    (increasing) with their bins ``bins[:m]``, the bins' sizes, and their lower edges (a hair
-    below, for rounding). Bins are ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top =
-    x_cut + shift``: a bin's bound is within about ``e^(1/2)`` of its sites' hazards. The far
-    sites are :func:`_far_first`'s. Few near sites (under ``DENSE`` of a probe) are marked by
-    one vectorised pass, listed eight marks at a time (:func:`_marked`) and binned; many, and
-    every site is binned in one branch-free pass and listed, the far ones in bin ``nb`` past
-    the last, which no candidate step resolves. Both give the same bins to the same sites."""
+    distance ``x = sy - (s + load)`` now: ``(m, counts, edges, x_min)``, the sites ``near[:m]``
+    (increasing) with their bins ``bins[:m]``, the bins' sizes, their lower edges (a hair
+    below, for rounding), and the least distance among the listed sites. Bins are
+    ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top = x_cut + shift``: a bin's bound is
+    within about ``e^(1/2)`` of its sites' hazards. The far sites are :func:`_far_first`'s.
+    Few near sites (under ``DENSE`` of a probe) are marked by one vectorised pass, listed
+    eight marks at a time (:func:`_marked`) and binned; many, and every site is binned in one
+    branch-free pass and listed, the far ones in bin ``nb`` past the last, which no candidate
+    step resolves. Both give the same bins to the same sites."""
     n = s.size
     x_top = x_cut + shift
     if x_top <= 0.0:  # no site is near
-        return 0, np.zeros(0, dtype=np.int64), np.zeros(0)
+        return 0, np.zeros(0, dtype=np.int64), np.zeros(0), np.inf
     nb = min(4096, max(1, math.ceil(x_top * 2.0 * alpha * x_top ** (alpha - 1.0) / T)))
     inv_width = nb / x_top
     stride, probe = max(1, n // 64), 0
@@ -311,10 +316,12 @@ def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
             i = near[j]
             bins[j] = np.int64(min(nb - 1.0, max(sy[i] - (s[i] + load), 0.0) * inv_width))
     counts = np.zeros((4, nb + 1), dtype=np.int64)  # four histograms: no store waits on the last
+    x_min = np.inf
     for j in range(m):
         counts[j & 3, bins[j]] += 1
+        x_min = min(x_min, sy[near[j]] - (s[near[j]] + load))
     edges = np.arange(nb) / inv_width - 1e-12 * (1.0 + abs(load))
-    return m, counts.sum(axis=0)[:nb], edges
+    return m, counts.sum(axis=0)[:nb], edges, x_min
 
 
 def stretch_scratch(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -335,15 +342,28 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
     Thermally, the sites near their thresholds by the stretch's end (within ``x_cut``) go
     through :func:`_near_first`, the others through :func:`_far_first`; the earlier wins.
     ``near_mask``, ``near`` and ``bins`` are scratch of one entry per site (:func:`_near_bins`).
+
+    The near sites are those within ``x_cut + shift``, ``shift`` a bound on the loading over
+    the stretch's horizon (to its cap, or to the step before the first crossing). Where the
+    cap is short (``k_max v <= LOOK x_cut``: the caller caps a stretch at a look-ahead), the
+    shift is the cap's: the near sites then hold every site that can cross within the cap,
+    and their least distance gives the first crossing without a pass over all sites.
     """
-    k_a = _first_crossing(s, sy, steps0, v, k_max)
+    n = s.size
+    load = steps0 * v
+    look = thermal and k_max * v <= LOOK * x_cut
+    if look:
+        shift = k_max * v * (1.0 + 1e-12)  # x_i(k) >= x_i - shift for k <= k_max, a hair more for rounding
+        m, counts, edges, x_min = _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins)
+    else:
+        x_min = _min_distance(s, sy, load)
+    k_a = _first_crossing(s, sy, steps0, v, k_max, x_min)
     horizon = k_max if k_a < 0 else k_a - 1
     if thermal and horizon >= 1:
-        n = s.size
-        load = steps0 * v
-        shift = horizon * v * (1.0 + 1e-12)  # x_i(k) >= x_i - shift for k <= horizon, a hair more for rounding
+        if not look:
+            shift = horizon * v * (1.0 + 1e-12)
+            m, counts, edges, _ = _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins)
         c_far = _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon, marks)
-        m, counts, edges = _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins)
         c_near = _near_first(s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, dt,
                              horizon if c_far < 0 else c_far, marks)  # fmt: skip
         if 0 <= c_near < c_far:  # the far activation comes later: it is not this stretch's

@@ -11,6 +11,7 @@ from .release import _marked, _propagate, _renew, _sources
 
 RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
 RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
+AHEAD = 16  # thermal: a quiet stretch is capped at this many mean quiet runs (activation.LOOK)
 
 
 @njit(cache=True)
@@ -46,6 +47,7 @@ class _Model(NamedTuple):
     off_rate: float
     v: float
     k_real: int
+    g_sum: float  # sum of the real-space propagator (its q = 0 part)
     sample_steps: int
 
 
@@ -103,10 +105,13 @@ def _plastic(m, a, rng, step, sum_s, ffts, k_finite):
         scale = m.dt if m.finite else 1.0
         mark = not (m.thermal or m.finite)  # the next step's activations, found in the update's pass
         nxt = load + m.v
+        if m.finite:  # the events that end renew before the update (which reads none of their arrays): still cached
+            _renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, step, rng, True, m.y_min, m.y_scale, a.marks)
         sum_s, fft, ready = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
-                                       a.field, a.sy, a.marks, nxt, mark)  # fmt: skip
+                                       a.field, a.sy, a.marks, nxt, mark, sum_s, m.g_sum)  # fmt: skip
         ffts += fft
-        _renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, step, rng, m.finite, m.y_min, m.y_scale, a.marks)
+        if not m.finite:
+            _renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, step, rng, False, m.y_min, m.y_scale, a.marks)
         if not mark:
             return k, sum_s, ffts, -1
         for j in range(k):  # the sources have new thresholds
@@ -160,6 +165,8 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
         was_quiet = quiet
         if m.event_driven and quiet and run >= RUN_MIN and max_steps < 0:
             cap = m.sample_steps * (n_samples - done) - fill
+            if m.thermal:  # look ahead AHEAD mean quiet runs, or twice the current one: a short cap is cheaper
+                cap = min(cap, max(AHEAD * int(run) + 64, 2 * streak))
             k, kind = _quiet_stretch(a.s, a.sy, steps, m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal,
                                      cap, a.marks, a.near_mask, a.near, a.bins)  # fmt: skip
             q = k if kind == QUIET else k - 1

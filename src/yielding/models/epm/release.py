@@ -64,10 +64,13 @@ def _add_and_mark(s, i, d, sy, marks, load):
 
 
 @njit(cache=True)
-def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field, sy, marks, load, mark):
+def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field, sy, marks, load, mark, sum_s,
+               g_sum):  # fmt: skip
     """``s += scale G * src`` for the ``k`` sources ``idx[:k]``; returns ``(sum(s), FFT used,
     sites marked)``. Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator
-    ``greal``; more by one FFT pair of :func:`yielding.eshelby.convolve`. With ``mark`` the
+    ``greal``, the sum then ``sum_s + scale g_sum sum_j src_j`` from the one before (``g_sum =
+    sum(greal)``, the q = 0 identity: no pass); more by one FFT pair of
+    :func:`yielding.eshelby.convolve`, the sum summed anew. With ``mark`` the
     last pass over ``s`` also marks every site at its threshold at ``load``
     (:func:`_add_and_mark`; the caller then skips :func:`_activate`). Unsigned indices: no
     negative-index test, so the loops vectorise."""
@@ -100,7 +103,8 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
                     s[np.uint64(base + x)] += a * row[np.uint64(L - cx + x)]
                 for x in range(cx, L):
                     s[np.uint64(base + x)] += a * row[np.uint64(x - cx)]
-    return _sum(s), False, count
+        sum_s += a * g_sum
+    return sum_s, False, count
 
 
 @njit(cache=True)
