@@ -99,7 +99,7 @@ def waiting_steps(sampler, x, T, alpha, dt, n, x_cut, p_cut, seed=0):
             while not activation._activate(s, sy, active, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, marks):
                 k += 1
         else:
-            k, kind = activation._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks,
+            k, kind, _ = activation._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks,
                                                 *activation.stretch_scratch(1))  # fmt: skip
             assert kind == activation.THERMAL
         out[r] = k
@@ -144,7 +144,7 @@ def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha, cap):
     ends, marked, scratch = np.empty(n, dtype=np.int64), np.zeros(x.size), activation.stretch_scratch(x.size)
     for r in range(n):
         marks[:] = False
-        k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, cap, marks, *scratch)
+        k, kind, _ = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, cap, marks, *scratch)
         thermal = kind == activation.THERMAL
         assert (thermal and k <= last or (k, kind) == (75 if cap >= 75 else cap, kind_last)) and thermal == marks.any()
         ends[r] = k if thermal else last + 1
@@ -181,9 +181,34 @@ def test_event_sampler_finds_the_first_crossing_among_its_near_sites():
         for cap in (110, 10**6):
             assert (cap * v <= activation.LOOK * x_cut) == (cap == 110)
             marks = np.zeros(s.size, dtype=np.bool_)
-            k, kind = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, cap, marks,
+            k, kind, _ = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, cap, marks,
                                                 *activation.stretch_scratch(s.size))  # fmt: skip
             assert (k, kind) == (first, activation.ATHERMAL) and not marks.any()
+
+
+def test_a_step_after_a_stretch_draws_as_a_full_activation_pass():
+    """The step that ends a stretch athermally takes its activations from the stretch's near
+    sites (``_activate_listed``): the same marks and the same draws, to the bit, as the pass
+    over every site (``_activate``), at each step the near sites' shift covers, and for a
+    site past its threshold."""
+    rng = np.random.default_rng(5)
+    s = rng.uniform(-0.3, 0.3, 4096)
+    sy = s + rng.uniform(0.02, 3.0, s.size)  # distances from 0.02 up: about ten activate a step
+    sy[100] = s[100] - 0.01  # past its threshold
+    T, alpha, dt, v, cap = 0.01, 2.0, 0.1, 1e-3, 40
+    x_cut, p_cut = (activation.CUT * T) ** (1.0 / alpha), 1e-4  # p_cut large enough to take far candidates
+    near_mask, near, bins = activation.stretch_scratch(s.size)
+    m = activation._near_bins(s, sy, 0.0, T, alpha, x_cut, cap * v * (1 + 1e-12), near_mask, near, bins)[0]
+    assert m < s.size  # few near sites: only they are listed
+    active = np.zeros(s.size, dtype=np.bool_)
+    for k in (1, 17, cap):
+        marks = [np.zeros(s.size, dtype=np.bool_) for _ in range(2)]
+        rngs = [np.random.default_rng(k) for _ in range(2)]
+        n_all = activation._activate(s, sy, active, k * v, rngs[0], T, alpha, dt, x_cut, p_cut, True, marks[0])
+        n_listed = activation._activate_listed(s, sy, active, k * v, rngs[1], T, alpha, dt, x_cut, p_cut, near, m,
+                                               marks[1])  # fmt: skip
+        assert n_all == n_listed == marks[0].sum() > 1 and marks[0][100]
+        assert np.array_equal(marks[0], marks[1]) and rngs[0].bit_generator.state == rngs[1].bit_generator.state
 
 
 def test_event_sampler_bins_bound_their_sites():

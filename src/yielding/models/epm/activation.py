@@ -55,9 +55,17 @@ def _activate(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, thermal, mar
         elif thermal and x < x_cut and rng.random() < _p_activate(x, T, alpha, dt):
             marks[i] = True
             count += 1
-    if thermal and p_cut > 0.0:
-        j = rng.geometric(p_cut) - 1  # far sites: Bernoulli(p_cut) candidates, by geometric skips
-        while j < n:
+    return count + _activate_far(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, marks)
+
+
+@njit(cache=True)
+def _activate_far(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, marks):
+    """The far sites' activations of :func:`_activate` (``x >= x_cut``): Bernoulli(p_cut)
+    candidates, found by geometric skips, each kept with ``p / p_cut``; returns how many."""
+    count = 0
+    if p_cut > 0.0:
+        j = rng.geometric(p_cut) - 1
+        while j < s.size:
             x = sy[j] - (s[j] + load)
             if not active[j] and not marks[j] and x >= x_cut:
                 if rng.random() * p_cut < _p_activate(x, T, alpha, dt):
@@ -65,6 +73,23 @@ def _activate(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, thermal, mar
                     count += 1
             j += rng.geometric(p_cut)
     return count
+
+
+@njit(cache=True)
+def _activate_listed(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, near, m, marks):
+    """:func:`_activate` at T > 0 where every site within ``x_cut`` at ``load`` is among
+    ``near[:m]`` (increasing; a quiet stretch's near sites) and no site is marked: the same
+    draws in the same order, the pass over the near sites only."""
+    count = 0
+    for j in range(m):
+        i = near[j]
+        if active[i]:
+            continue
+        x = sy[i] - (s[i] + load)
+        if x <= 0.0 or (x < x_cut and rng.random() < _p_activate(x, T, alpha, dt)):
+            marks[i] = True
+            count += 1
+    return count + _activate_far(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, marks)
 
 
 @njit(cache=True)
@@ -334,11 +359,13 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
     """The steps until the next activation, from step ``steps0`` with no site marked (one at its
     threshold ends the stretch athermally at its first step).
 
-    Returns ``(k, kind)``: the first ``k - 1`` steps are quiet (no site activates) and
+    Returns ``(k, kind, listed)``: the first ``k - 1`` steps are quiet (no site activates) and
     step ``k`` is ``THERMAL`` (its activations already in ``marks``), ``ATHERMAL`` (a site
     reaches its threshold: the caller runs that step in full), or ``QUIET`` with ``k = k_max``
-    (nothing happens within the cap). Same law as stepping one step at a time; at T = 0 the
-    same steps, found with the fixed-step integrator's own arithmetic (``load = steps v``).
+    (nothing happens within the cap); ``listed`` is how many near sites ``near`` holds where
+    they are every site within ``x_cut`` at step ``k`` (:func:`_activate_listed`), else -1.
+    Same law as stepping one step at a time; at T = 0 the same steps, found with the
+    fixed-step integrator's own arithmetic (``load = steps v``).
     Thermally, the sites near their thresholds by the stretch's end (within ``x_cut``) go
     through :func:`_near_first`, the others through :func:`_far_first`; the earlier wins.
     ``near_mask``, ``near`` and ``bins`` are scratch of one entry per site (:func:`_near_bins`).
@@ -372,7 +399,8 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
                     marks[i] = False
         first = c_near if c_far < 0 or 0 <= c_near < c_far else c_far
         if first >= 0:
-            return first, THERMAL
+            return first, THERMAL, -1
+    listed = m if look else -1  # the look-ahead's shift covers step k_a <= k_max
     if k_a > 0:
-        return k_a, ATHERMAL
-    return k_max, QUIET
+        return k_a, ATHERMAL, listed
+    return k_max, QUIET, -1

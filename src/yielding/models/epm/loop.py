@@ -6,7 +6,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ...sources import njit
-from .activation import QUIET, THERMAL, _activate, _finite_sources, _quiet_stretch
+from .activation import QUIET, THERMAL, _activate, _activate_listed, _finite_sources, _quiet_stretch
 from .release import _marked, _propagate, _renew, _sources
 
 RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
@@ -155,6 +155,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
     steps, sum_s, events, ffts, acc, fill, quiet, run, streak = counters
     n = a.s.size
     done, full, n_new, ready = 0, 0, 0, -1  # ready: the next full step's activations, if already marked
+    listed = -1  # the near sites that hold the next full step's candidates, if a stretch listed them
     while True:
         if fill >= m.sample_steps and done < n_samples:  # >=: single steps may overfill a sample
             out[done] = acc / fill
@@ -167,8 +168,8 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
             cap = m.sample_steps * (n_samples - done) - fill
             if m.thermal:  # look ahead AHEAD mean quiet runs, or twice the current one: a short cap is cheaper
                 cap = min(cap, max(AHEAD * int(run) + 64, 2 * streak))
-            k, kind = _quiet_stretch(a.s, a.sy, steps, m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal,
-                                     cap, a.marks, a.near_mask, a.near, a.bins)  # fmt: skip
+            k, kind, listed = _quiet_stretch(a.s, a.sy, steps, m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
+                                             m.thermal, cap, a.marks, a.near_mask, a.near, a.bins)  # fmt: skip
             q = k if kind == QUIET else k - 1
             acc, fill, written = _record_quiet(sum_s, n, steps, q, m.v, acc, fill, m.sample_steps, out[done:])
             done += written
@@ -194,6 +195,10 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
             n_new, k_finite = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
                                               m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.marks,
                                               a.idx)  # fmt: skip
+        elif listed >= 0:  # after a stretch that ends athermally: its near sites are the only candidates
+            n_new = _activate_listed(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
+                                     a.near, listed, a.marks)  # fmt: skip
+            listed = -1
         elif ready < 0:
             n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
                               m.thermal, a.marks)  # fmt: skip
