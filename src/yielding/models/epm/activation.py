@@ -155,7 +155,8 @@ def _bin_hazard(counts, edges, shift, T, alpha, dt):
     the load has grown by ``shift``."""
     h = 0.0
     for b in range(edges.size):
-        h += counts[b] * _hazard(edges[b] - shift, T, alpha, dt)
+        if counts[b]:  # many bins are empty (near the thresholds, thermally depleted): no exp for them
+            h += counts[b] * _hazard(edges[b] - shift, T, alpha, dt)
     return h
 
 
@@ -290,6 +291,8 @@ def _near_first(s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, d
                 acc = 0.0
                 found = False
                 for b in range(edges.size):
+                    if not counts[b]:
+                        continue  # adds nothing, and fires nothing: acc <= level after every bin
                     h_b = counts[b] * _hazard(edges[b] - k * v, T, alpha, dt)
                     acc += h_b
                     if acc > level:
