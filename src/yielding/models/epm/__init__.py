@@ -198,7 +198,7 @@ def real_space_sources(L: int) -> int:
     about where k sources in real space cost as much as the pair (``python
     benchmarks/bench_epm.py --crossover``). A function of L only, so that a run does not depend
     on the machine."""
-    return max(1, 2 * int(math.log2(L)) - 7)
+    return max(1, 3 * int(math.log2(L)) - 12)
 
 
 def make_system(params: dict, T: float, drive: float, seed: int, state=None) -> EPMSystem:
