@@ -15,11 +15,12 @@
    steps between activations.
 3. With ``--crossover`` only: an avalanche step's update by one source in real space
    against by the FFT pair, at L = 64 to 512, beside the rule the model uses.
-4. With ``--parts`` only: the T = 0 fixed step of item 1 against its parts, each the model's
-   own function repeated from the step's state in one compiled loop (its arrays then stay in
-   the core's cache): the activation pass with its draws, the FFT pair with the kernel's
-   multiply, the update with the sum (less the pair) and the renewal. What the parts leave of
-   the step is what they cost more inside it, where the pair has evicted their arrays.
+4. With ``--parts`` only: the T = 0 fixed step of item 1 against its parts, timed inside
+   the steps (the model's own functions, called in its loop's order on its arrays; a check
+   that they leave the model's chain bit for bit): the activation pass with the durations it
+   draws, the renewal of the events that end, the update (the pair, adding the field, the
+   sum). Beside them the bare pair and the random numbers a step must draw (one Exp(1) per
+   activation and per renewal) at their cost drawn alone: medians of 5 rounds.
 
     python benchmarks/bench_epm.py [--sizes 128 256 512] [--rates 1e-3 1e-4 1e-5] [--L 128]
                                    [--dt 0.1] [--rel-err 3e-3] [--temperatures 0 0.001 0.01]
@@ -28,6 +29,7 @@
 """
 
 import argparse
+import ctypes
 import time
 from pathlib import Path
 
@@ -36,7 +38,6 @@ import pandas as pd
 import yaml
 
 from yielding.config import accuracy, model_defaults
-from yielding.eshelby import convolve
 from yielding.io import write_parquet
 from yielding.models import epm
 from yielding.models.epm import activation, release
@@ -104,81 +105,96 @@ def crossover_row(L: int) -> dict:
             "real_space_sources": epm.real_space_sources(L)}  # fmt: skip
 
 
-@njit
-def _repeat_activation(r, s, sy, active, off, step, rng, m, src, marks, idx):
-    """``r`` activation passes (:func:`activation._finite_sources`) from the same flags,
-    restored before each as :func:`_restore` does."""
-    active0, off0 = active.copy(), off.copy()
-    for _ in range(r):
-        active[:], off[:] = active0, off0
-        activation._finite_sources(s, sy, active, off, step * m.v, step, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
-                                   m.thermal, m.off_rate, src, marks, idx)  # fmt: skip
+_libc = ctypes.CDLL(None)
+_clock_gettime = _libc.clock_gettime
+_clock_gettime.restype, _clock_gettime.argtypes = ctypes.c_int, [ctypes.c_int, ctypes.c_void_p]
+CLOCK_MONOTONIC = 1
 
 
 @njit
-def _restore(r, active, off):
-    """The restoring of :func:`_repeat_activation` and :func:`_repeat_renewal` alone."""
-    active0, off0 = active.copy(), off.copy()
-    for _ in range(r):
-        active[:], off[:] = active0, off0
+def _now(ts):
+    """Nanoseconds of the monotonic clock, from compiled code (``ts``: two int64 of scratch)."""
+    _clock_gettime(CLOCK_MONOTONIC, ts.ctypes)
+    return ts[0] * 1_000_000_000 + ts[1]
 
 
 @njit
-def _repeat_pair(r, plans, spectrum, kernel):
-    """``r`` FFT pairs with the kernel's multiply (:func:`convolve`)."""
+def _exponentials(rng, r):
+    """``r`` draws of Exp(1), one by one as the model draws them; returns their sum."""
+    t = 0.0
     for _ in range(r):
-        convolve(plans, spectrum, kernel)
+        t += rng.standard_exponential()
+    return t
 
 
 @njit
-def _repeat_update(r, s, src, idx, k, dt, greal, k_real, plans, spectrum, kernel, field, sy, marks):
-    """``r`` updates ``s += dt G * src`` by the FFT pair, with the sum of ``s`` (:func:`release._propagate`)."""
+def _timed_steps(r, m, a, rng, steps, sum_s, ns, counts):
+    """``r`` T = 0 fixed steps of finite events in the order of the model's loop
+    (:func:`loop._run`, :func:`loop._plastic`), the time of each part added to ``ns``: the
+    activation pass with the durations it draws, the renewal of the events that end (the
+    pass marking them, their new thresholds), the update (the pair, the pass adding the
+    field, the sum). ``counts`` adds the activations and the renewals. Returns ``(steps,
+    sum_s)``."""
+    ts = np.zeros(2, np.int64)
     for _ in range(r):
-        release._propagate(s, src, idx, k, dt, greal, k_real, plans, spectrum, kernel, field, sy, marks, 0.0, False,
-                           0.0, 0.0)  # fmt: skip
+        steps += 1
+        t0 = _now(ts)
+        n_new, k = activation._finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha,
+                                              m.dt, m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.marks,
+                                              a.idx)  # fmt: skip
+        compact = k <= m.k_real
+        if compact:
+            release._marked(a.active, a.idx)
+        t1 = _now(ts)
+        release._renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, steps, rng, True, m.y_min, m.y_scale,
+                       a.marks)  # fmt: skip
+        t2 = _now(ts)
+        sum_s, _, _ = release._propagate(a.s, a.src, a.idx, k, m.dt, a.greal, m.k_real, a.plans, a.spectrum,
+                                         a.kernel, a.field, a.sy, a.marks, 0.0, False, sum_s, m.g_sum)  # fmt: skip
+        t3 = _now(ts)
+        ns[0] += t1 - t0
+        ns[1] += t2 - t1
+        ns[2] += t3 - t2
+        counts[0] += n_new
+        counts[1] += k - a.active.sum()
+    return steps, sum_s
 
 
-@njit
-def _repeat_renewal(r, sy, active, off, src, idx, k, step, rng, m, marks):
-    """``r`` renewals of the events that end (:func:`release._renew`), from restored flags."""
-    active0, off0 = active.copy(), off.copy()
-    for _ in range(r):
-        active[:], off[:] = active0, off0
-        release._renew(sy, active, off, src, idx, k, False, step, rng, True, m.y_min, m.y_scale, marks)
-
-
-def parts_row(L: int) -> dict:
-    """The T = 0 fixed step of :func:`fixed_step_row` against its parts (us per step)."""
+def parts_row(L: int, rounds: int = 5) -> dict:
+    """The T = 0 fixed step of :func:`fixed_step_row` against its parts timed inside it (us
+    per step), and the random numbers it must draw (one Exp(1) per activation, one per
+    renewal, at the cost of one drawn alone): medians over ``rounds`` rounds, each timing the
+    model's steps, the timed steps and the bare pair in turn."""
     p = {**DEFAULTS, "L": L, "events": "finite", "dt": 0.05, "integrator": "fixed"}
     system = epm.make_system(p, 0.0, 1.0, seed=1)
     system.advance(4)
     r = max(20, 2_000_000 // L**2)
-    step = seconds_per_step(system, r) * 1e6
-    m, fft, rng, step_no = system._model, system.fft, system.rng, system.steps + 1
-    s, sy, src, marks, idx = system.s.copy(), system.sy.copy(), system._src, system.marks.copy(), system._idx.copy()
-    active, off = system.active.copy(), system.off.copy()
-    k = int(active.sum())
-
-    def per(f) -> float:  # us per repetition; the first call compiles
-        f(1)
-        t = time.perf_counter()
-        f(r)
-        return (time.perf_counter() - t) / r * 1e6
-
-    restore = per(lambda n: _restore(n, active, off))
-    pair = per(lambda n: _repeat_pair(n, fft.plans, fft.spectrum_reals, fft.kernel_reals))
-    parts = {
-        "activation_us": per(lambda n: _repeat_activation(n, s, sy, active, off, step_no, rng, m, src, marks, idx))
-        - restore,
-        "pair_us": pair,
-        "update_us": per(lambda n: _repeat_update(n, s, src, idx, k, m.dt, fft.real, m.k_real, fft.plans,
-                                                  fft.spectrum_reals, fft.kernel_reals, system._field, sy, marks))
-        - pair,
-        "renewal_us": per(lambda n: _repeat_renewal(n, sy, active, off, src, idx, k, step_no, rng, m, marks)) - restore,
-    }  # fmt: skip
-    total, bare = sum(parts.values()), seconds_per(fft.fft_pair, r) * 1e6
-    return {"L": L, "step_us": step, **parts, "parts_us": total, "rest_us": step - total, "fft_pair_us": bare,
-            "step_over_pair": step / bare, "parts_over_pair": total / bare}  # fmt: skip
+    twin = epm.make_system(p, 0.0, 1.0, seed=1)  # the same chain, to check that the timed steps follow it
+    for name in system.STATE:
+        value = getattr(system, name)
+        setattr(twin, name, value.copy() if isinstance(value, np.ndarray) else value)
+    twin.rng.bit_generator.state = system.rng.bit_generator.state
+    a, rows = system._arrays(), []
+    for i in range(rounds):
+        ns, counts = np.zeros(3), np.zeros(2)
+        system.steps, system.sum_s = _timed_steps(r, system._model, a, system.rng, system.steps, system.sum_s, ns,
+                                                  counts)  # fmt: skip
+        if i == 0:
+            twin._compiled(0, np.empty(0), r)
+            if not np.array_equal(system.s, twin.s):
+                raise RuntimeError("bench_epm --parts: the timed steps left the model's chain")
+        rows.append({"step_us": seconds_per_step(system, r) * 1e6, "activation_us": ns[0] / r / 1e3,
+                     "renewal_us": ns[1] / r / 1e3, "update_us": ns[2] / r / 1e3, "parts_us": ns.sum() / r / 1e3,
+                     "fft_pair_us": seconds_per(system.fft.fft_pair, r) * 1e6, "draws": counts.sum() / r})  # fmt: skip
+    row = pd.DataFrame(rows).median().to_dict()
+    rng = np.random.default_rng(0)
+    _exponentials(rng, 1)
+    t = time.perf_counter()
+    _exponentials(rng, 100_000)
+    draws_us = row["draws"] * (time.perf_counter() - t) / 100_000 * 1e6
+    bare = row["fft_pair_us"]
+    return {"L": L, **row, "update_less_pair_us": row["update_us"] - bare, "draws_us": draws_us,
+            "step_over_pair": row["step_us"] / bare, "pair_and_draws_over_pair": 1 + draws_us / bare}  # fmt: skip
 
 
 def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:

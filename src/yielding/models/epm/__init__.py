@@ -142,11 +142,14 @@ class EPMSystem(SystemBase):
     def mean_stress(self) -> float:
         return self.sum_s / self.N + self.steps * self.v
 
-    def _compiled(self, n_samples: int, out: np.ndarray, max_steps: int) -> tuple[int, int]:
+    def _arrays(self) -> _Arrays:
         fft = self.fft
-        arrays = _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._near_mask, self._near,
-                         self._bins, self._src, self._field, fft.real, fft.plans, fft.spectrum_reals,
-                         fft.kernel_reals)  # fmt: skip
+        return _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._near_mask, self._near,
+                       self._bins, self._src, self._field, fft.real, fft.plans, fft.spectrum_reals,
+                       fft.kernel_reals)  # fmt: skip
+
+    def _compiled(self, n_samples: int, out: np.ndarray, max_steps: int) -> tuple[int, int]:
+        arrays = self._arrays()
         counters = Counters(self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet,
                             self._run, self._streak)  # fmt: skip
         counters, done, n_new = _run(self._model, arrays, self.rng, counters, n_samples, out, max_steps)
