@@ -144,7 +144,7 @@ def _timed_steps(r, m, a, rng, steps, sum_s, ns, counts):
                                               a.idx)  # fmt: skip
         compact = k <= m.k_real
         if compact:
-            release._marked(a.active, a.idx)
+            release._marked(a.active, a.idx, k)
         t1 = _now(ts)
         release._renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, steps, rng, True, m.y_min, m.y_scale,
                        a.marks)  # fmt: skip

@@ -319,9 +319,24 @@ def test_advance_ends_after_more_single_steps_than_a_sample():
     assert np.array_equal(out["fixed"], out["event"])
 
 
-def test_real_space_and_fft_updates_agree():
+@pytest.mark.parametrize("n", [13, 64, 1000, 4099])
+def test_marked_lists_the_marked_sites_in_order(n):
+    """``_marked`` lists the sites ``np.flatnonzero`` gives, by either of its ways (a dense
+    and a sparse ``expected`` give the same list), from no site marked to all."""
+    rng = np.random.default_rng(n)
+    for density in (0.0, 0.003, 0.05, 0.5, 1.0):
+        marks = rng.random(n) < density
+        for expected in (0, n):
+            idx = np.full(n, -1, dtype=np.int64)
+            k = release._marked(marks, idx, expected)
+            assert np.array_equal(idx[:k], np.flatnonzero(marks))
+
+
+@pytest.mark.parametrize("mark", [True, False])
+def test_real_space_and_fft_updates_agree(mark):
     """A step with a few sources updates in real space (the propagator G_ij = real[(i - j) mod
-    L]), one with more by the FFT pair: the two give the same stresses to rounding."""
+    L]), one with more by the FFT pair: the two give the same stresses to rounding, and the
+    sum of the new stresses; with ``mark``, the sites then at their thresholds are marked."""
     L = 16
     system = quiet_system(L)
     rng = np.random.default_rng(3)
@@ -337,10 +352,10 @@ def test_real_space_and_fft_updates_agree():
         fft = system.fft
         total, used_fft, marked = release._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
                                                  fft.spectrum_reals, fft.kernel_reals, system._field, sy, marks,
-                                                 load, True, math.fsum(s), fft.real.sum())  # fmt: skip
+                                                 load, mark, math.fsum(s), fft.real.sum())  # fmt: skip
         assert used_fft == (k_real == 0) and total == pytest.approx(math.fsum(s), abs=1e-12)
-        # the pass marks the sites at threshold at `load`, as the activation step would
-        assert np.array_equal(marks, sy - (s + load) <= 0.0) and marked == marks.sum() > 0
+        at_threshold = (sy - (s + load) <= 0.0) & mark  # marked by the pass, as the activation step would
+        assert np.array_equal(marks, at_threshold) and marked == at_threshold.sum() and (marked > 0 or not mark)
         fields.append(s)
     np.testing.assert_allclose(fields[0], fields[1], rtol=0, atol=1e-13)
     G = eshelby_kernel(L, q0=-1.0)

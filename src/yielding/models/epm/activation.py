@@ -113,7 +113,7 @@ def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_
             count += np.int64(new)
             k += np.int64(a)
         if count:
-            for j in range(_marked(marks, idx)):
+            for j in range(_marked(marks, idx, count)):
                 i = idx[j]
                 marks[i] = False
                 active[i] = True
@@ -318,7 +318,7 @@ def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
     ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top = x_cut + shift``: a bin's bound is
     within about ``e^(1/2)`` of its sites' hazards. The far sites are :func:`_far_first`'s.
     Few near sites (under ``DENSE`` of a probe) are marked by one vectorised pass, listed
-    eight marks at a time (:func:`_marked`) and binned; many, and every site is binned in one
+    (:func:`_marked`) and binned; many, and every site is binned in one
     branch-free pass and listed, the far ones in bin ``nb`` past the last, which no candidate
     step resolves. Both give the same bins to the same sites."""
     n = s.size
@@ -339,7 +339,7 @@ def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
     else:
         for i in range(n):
             near_mask[i] = not sy[i] - (s[i] + load) - shift >= x_cut
-        m = _marked(near_mask, near)
+        m = _marked(near_mask, near, probe * stride)
         for j in range(m):
             i = near[j]
             bins[j] = np.int64(min(nb - 1.0, max(sy[i] - (s[i] + load), 0.0) * inv_width))

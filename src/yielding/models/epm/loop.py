@@ -87,21 +87,23 @@ class _Arrays(NamedTuple):
 
 
 @njit(cache=True)
-def _plastic(m, a, rng, step, sum_s, ffts, k_finite):
+def _plastic(m, a, rng, step, sum_s, ffts, k):
     """The plastic part of step ``step``, whose activations are in ``marks`` (finite events:
-    whose ``k_finite`` active sites :func:`_finite_sources` has set, and listed in ``idx`` here
-    only for an update in real space).
+    whose ``k`` active sites :func:`_finite_sources` has set, and listed in ``idx`` here only
+    for an update in real space; instantaneous events: about ``k`` activations, which picks
+    how :func:`_marked` lists them).
     Returns ``(sources, sum_s, ffts, ready)``; for instantaneous events the sources are the
     activations. At T = 0 with instantaneous events ``marks`` then hold the next step's
     activations, ``ready`` of them (found in the update's pass, as :func:`_activate` would:
     the full step that follows skips it); otherwise ``ready`` is -1."""
     load = step * m.v
-    k = k_finite if m.finite else _sources(a.s, load, a.marks, m.strain, a.src, a.idx)
+    if not m.finite:
+        k = _sources(a.s, load, a.marks, k, m.strain, a.src, a.idx)
     ready = -1
     if k:
         compact = not m.finite or k <= m.k_real  # finite events: the sites in idx only for a real-space update
         if m.finite and compact:
-            _marked(a.active, a.idx)
+            _marked(a.active, a.idx, k)
         scale = m.dt if m.finite else 1.0
         mark = not (m.thermal or m.finite)  # the next step's activations, found in the update's pass
         nxt = load + m.v
@@ -190,11 +192,10 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
                 continue
         steps += 1  # a full fixed step: activations, the mean over the step, the plastic part
         full += 1
-        k_finite = 0
+        k = 0  # finite events: the active sites
         if m.finite:
-            n_new, k_finite = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
-                                              m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.marks,
-                                              a.idx)  # fmt: skip
+            n_new, k = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
+                                       m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.marks, a.idx)  # fmt: skip
         elif listed >= 0:  # after a stretch that ends athermally: its near sites are the only candidates
             n_new = _activate_listed(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
                                      a.near, listed, a.marks)  # fmt: skip
@@ -206,7 +207,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
             n_new = ready
         acc += sum_s / n + (steps - 0.5) * m.v
         fill += 1
-        k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts, k_finite)
+        k, sum_s, ffts, ready = _plastic(m, a, rng, steps, sum_s, ffts, k if m.finite else n_new)
         events += n_new
         quiet = _settled(m, a, k)
         if was_quiet:

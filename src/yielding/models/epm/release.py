@@ -3,22 +3,33 @@ in real space for a few sources or by one FFT pair, and the new thresholds of th
 events end."""
 
 import numpy as np
+from numba.cpython.unsafe.numbers import trailing_zeros
 
 from ...eshelby import convolve
 from ...sources import njit
 
+DENSE_MARKS = 32  # more than one mark in DENSE_MARKS sites: listed by one store per site
+
 
 @njit(cache=True)
-def _marked(marks, idx):
-    """The marked sites into ``idx``, increasing; returns how many. Eight marks at a time:
-    marks are rare, and a word of none costs one test."""
-    words = marks.view(np.uint8)[: marks.size - marks.size % 8].view(np.uint64)
+def _marked(marks, idx, expected):
+    """The marked sites into ``idx``, increasing; returns how many. ``expected`` (about how
+    many are marked; any value gives the same list) picks the faster way: for dense marks, one
+    branch-free store per site; for sparse ones, eight marks at a time, a word of none costing
+    one test and each mark of the others found by its trailing zeros (marks are 0 or 1 bytes)."""
     k = 0
+    if expected * DENSE_MARKS > marks.size:
+        for i in range(marks.size):
+            idx[k] = i
+            k += np.int64(marks[i])
+        return k
+    words = marks.view(np.uint8)[: marks.size - marks.size % 8].view(np.uint64)
     for w in range(words.size):
-        if words[w]:
-            for i in range(8 * w, 8 * w + 8):
-                idx[k] = i
-                k += np.int64(marks[i])
+        x = words[w]
+        while x:
+            idx[k] = 8 * w + (trailing_zeros(x) >> 3)
+            k += 1
+            x &= x - np.uint64(1)
     for i in range(8 * words.size, marks.size):
         idx[k] = i
         k += np.int64(marks[i])
@@ -26,30 +37,15 @@ def _marked(marks, idx):
 
 
 @njit(cache=True)
-def _sources(s, load, marks, strain, src, idx):
+def _sources(s, load, marks, expected, strain, src, idx):
     """The plastic sources of a step of instantaneous events, whose activations are in
-    ``marks``: their sites in ``idx[:k]`` (increasing), their plastic strains ``strain
-    sigma_i`` in ``src`` (``strain`` is ``1 / g0`` or 1; ``src`` is zero outside them between
-    steps); returns ``k``."""
-    k = _marked(marks, idx)
+    ``marks`` (about ``expected`` of them, for :func:`_marked`): their sites in ``idx[:k]``
+    (increasing), their plastic strains ``strain sigma_i`` in ``src`` (``strain`` is ``1 /
+    g0`` or 1; ``src`` is zero outside them between steps); returns ``k``."""
+    k = _marked(marks, idx, expected)
     for j in range(k):
         src[idx[j]] = (s[idx[j]] + load) * strain
     return k
-
-
-@njit(cache=True)
-def _sum(s):
-    """``sum(s)`` in four interleaved partial sums (no serial dependence: 4x faster, and fixed)."""
-    t0 = t1 = t2 = t3 = 0.0
-    m = s.size - s.size % 4
-    for i in range(0, m, 4):
-        t0 += s[i]
-        t1 += s[i + 1]
-        t2 += s[i + 2]
-        t3 += s[i + 3]
-    for i in range(m, s.size):
-        t0 += s[i]
-    return (t0 + t1) + (t2 + t3)
 
 
 @njit(cache=True, inline="always")
@@ -63,6 +59,41 @@ def _add_and_mark(s, i, d, sy, marks, load):
     return np.int64(hit)
 
 
+@njit(cache=True, inline="always")
+def _add_one(s, i, d, sy, marks, load, mark):
+    """``s_i += d`` (with ``mark`` by :func:`_add_and_mark`); returns ``(s_i, sites marked)``."""
+    if mark:
+        hit = _add_and_mark(s, i, d, sy, marks, load)
+        return s[i], hit
+    s[i] += d
+    return s[i], np.int64(0)
+
+
+@njit(cache=True)
+def _add_field(s, field, scale, sy, marks, load, mark):
+    """``s += scale field`` (with ``mark``, :func:`_add_and_mark`) in one pass that also sums
+    the new ``s``, in four interleaved partial sums (no serial dependence, and a fixed order);
+    returns ``(sum(s), sites marked)``."""
+    t0 = t1 = t2 = t3 = 0.0
+    count = 0
+    m = s.size - s.size % 4
+    for i in range(0, m, 4):
+        v0, c0 = _add_one(s, np.uint64(i), scale * field[i], sy, marks, load, mark)
+        v1, c1 = _add_one(s, np.uint64(i + 1), scale * field[i + 1], sy, marks, load, mark)
+        v2, c2 = _add_one(s, np.uint64(i + 2), scale * field[i + 2], sy, marks, load, mark)
+        v3, c3 = _add_one(s, np.uint64(i + 3), scale * field[i + 3], sy, marks, load, mark)
+        t0 += v0
+        t1 += v1
+        t2 += v2
+        t3 += v3
+        count += (c0 + c1) + (c2 + c3)
+    for i in range(m, s.size):
+        v0, c0 = _add_one(s, np.uint64(i), scale * field[i], sy, marks, load, mark)
+        t0 += v0
+        count += c0
+    return (t0 + t1) + (t2 + t3), count
+
+
 @njit(cache=True)
 def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field, sy, marks, load, mark, sum_s,
                g_sum):  # fmt: skip
@@ -70,20 +101,15 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
     sites marked)``. Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator
     ``greal``, the sum then ``sum_s + scale g_sum sum_j src_j`` from the one before (``g_sum =
     sum(greal)``, the q = 0 identity: no pass); more by one FFT pair of
-    :func:`yielding.eshelby.convolve`, the sum summed anew. With ``mark`` the
+    :func:`yielding.eshelby.convolve`, the sum summed anew in the pass that adds the field. With ``mark`` the
     last pass over ``s`` also marks every site at its threshold at ``load``
     (:func:`_add_and_mark`; the caller then skips :func:`_activate`). Unsigned indices: no
     negative-index test, so the loops vectorise."""
     count = 0
     if k > k_real:
         convolve(plans, spectrum, kernel)
-        if mark:
-            for i in range(s.size):
-                count += _add_and_mark(s, np.uint64(i), scale * field[i], sy, marks, load)
-        else:
-            for i in range(s.size):
-                s[i] += scale * field[i]
-        return _sum(s), True, count
+        sum_s, count = _add_field(s, field, scale, sy, marks, load, mark)
+        return sum_s, True, count
     L = greal.shape[0]
     for j in range(k):
         c = idx[j]
@@ -120,9 +146,12 @@ def _renew(sy, active, off, src, idx, k, compact, step, rng, finite, y_min, y_sc
             src[i] = 0.0
         return
     if not compact:
+        ends = 0
         for i in range(sy.size):
-            marks[i] = active[i] & (off[i] <= step)
-        k = _marked(marks, idx)
+            end = active[i] & (off[i] <= step)
+            marks[i] = end
+            ends += np.int64(end)
+        k = _marked(marks, idx, ends)
     for j in range(k):
         i = idx[j]
         marks[i] = False
