@@ -2,15 +2,16 @@
 branch, and the finite-size table of its T = 0 sigma_c.
 
 ``--study dt``: the flow-curve points at T = 0.003 and 0.01, gdot = 1e-4 to 1e-2 (and T = 0),
-at dt = 1, 0.3 and 0.1. For instantaneous events dt is the time one avalanche generation
-takes, a physical parameter: the table shows what it changes, and the last column each
+at dt = 1, 0.3 and 0.1 (or those given, and another alpha). For instantaneous events dt is
+the time one avalanche generation takes, a physical parameter: the table shows what it changes, and the last column each
 point's shift from the smallest dt in units of their combined error.
 
 ``--study size``: the T = 0 points at gdot = 1e-5 to 1e-3 for L = 16 to 256, and
 sigma_c as the pipeline's T = 0 fit takes it (the low-rate plateau, :func:`fit_t0` with
 ``shape: flat``), against the paper's 0.8095 (L = 2048).
 
-    python benchmarks/epm_instantaneous.py --study dt [--L 64] [--rel-err 1e-3] [--jobs 2]
+    python benchmarks/epm_instantaneous.py --study dt [--L 64] [--rel-err 1e-3] [--jobs 2] [--alpha 2]
+                                           [--gdot 1e-4 1e-3 1e-2] [--temperatures 0 0.003 0.01] [--dts 1 0.3 0.1]
     python benchmarks/epm_instantaneous.py --study size [--sizes 16 32 64 128 256] [--rel-err 3e-4] [--jobs 2]
 """
 
@@ -31,17 +32,19 @@ PAPER_SIGMA_C = 0.8095
 
 
 def run(task):
-    L, dt, T, gdot, rel_err, seed = task
-    params = model_defaults("epm") | {"L": L, "dt": dt, "events": "instantaneous", "plastic_strain": "sigma"}
+    L, dt, T, gdot, rel_err, seed, alpha = task
+    params = model_defaults("epm") | {"L": L, "dt": dt, "alpha": alpha, "events": "instantaneous",
+                                      "plastic_strain": "sigma"}  # fmt: skip
     cpu = time.process_time()
     res = run_to_steady_state(epm.make_system(params, T, gdot, seed), accuracy(rel_err=rel_err, t_max=1e9))
-    return {"L": L, "dt": dt, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr, "n_eff": res.n_eff,
-            "strain": res.t_sim * gdot, "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
+    return {"L": L, "alpha": alpha, "dt": dt, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
+            "n_eff": res.n_eff, "strain": res.t_sim * gdot, "stop_reason": res.stop_reason,
+            "cpu_s": time.process_time() - cpu}  # fmt: skip
 
 
 def dt_study(args, pool) -> pd.DataFrame:
-    gdots = [1e-4, 1e-3, 1e-2]
-    tasks = [(args.L, dt, T, g, args.rel_err, 1) for dt in (1.0, 0.3, 0.1) for T in (0.0, 0.003, 0.01) for g in gdots]
+    tasks = [(args.L, dt, T, g, args.rel_err, 1, args.alpha) for dt in args.dts for T in args.temperatures
+             for g in args.gdot]  # fmt: skip
     table = pd.DataFrame(pool.map(run, tasks))
     ref = table.loc[table["dt"] == table["dt"].min(), ["T", "gdot", "sigma", "sigma_err"]]
     joined = table.merge(ref, on=["T", "gdot"], how="left", suffixes=("", "_ref"))
@@ -53,7 +56,7 @@ def dt_study(args, pool) -> pd.DataFrame:
 
 def size_study(args, pool) -> pd.DataFrame:
     gdots = [1e-5, 3.16e-5, 1e-4, 3.16e-4, 1e-3]
-    tasks = [(L, 0.1, 0.0, g, args.rel_err, 1) for L in args.sizes for g in gdots]
+    tasks = [(L, 0.1, 0.0, g, args.rel_err, 1, args.alpha) for L in args.sizes for g in gdots]
     points = pd.DataFrame(pool.map(run, tasks))
     print(points.to_markdown(index=False, floatfmt=".5g"))
     print()
@@ -71,6 +74,10 @@ def main():
     ap.add_argument("--study", choices=["dt", "size"], required=True)
     ap.add_argument("--L", type=int, default=64, help="the dt study's lattice")
     ap.add_argument("--sizes", type=int, nargs="+", default=[16, 32, 64, 128, 256], help="the size study's lattices")
+    ap.add_argument("--alpha", type=float, default=model_defaults("epm")["alpha"], help="the barrier's exponent")
+    ap.add_argument("--gdot", type=float, nargs="+", default=[1e-4, 1e-3, 1e-2], help="the dt study's rates")
+    ap.add_argument("--temperatures", type=float, nargs="+", default=[0.0, 0.003, 0.01], help="the dt study's")
+    ap.add_argument("--dts", type=float, nargs="+", default=[1.0, 0.3, 0.1], help="the dt study's time steps")
     ap.add_argument("--rel-err", type=float, default=None, help="default: 1e-3 (dt), 3e-4 (size)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=None, help="default: results/benchmarks/epm_instantaneous_STUDY.parquet")
