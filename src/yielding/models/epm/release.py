@@ -101,10 +101,10 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
     sites marked)``. Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator
     ``greal``, the sum then ``sum_s + scale g_sum sum_j src_j`` from the one before (``g_sum =
     sum(greal)``, the q = 0 identity: no pass); more by one FFT pair of
-    :func:`yielding.eshelby.convolve`, the sum summed anew in the pass that adds the field. With ``mark`` the
-    last pass over ``s`` also marks every site at its threshold at ``load``
-    (:func:`_add_and_mark`; the caller then skips :func:`_activate`). Unsigned indices: no
-    negative-index test, so the loops vectorise."""
+    :func:`yielding.eshelby.convolve`, the sum summed anew in the pass that adds the field
+    (:func:`_add_field`). With ``mark`` the last pass over ``s`` also marks every site at its
+    threshold at ``load`` (:func:`_add_and_mark`; the caller then skips :func:`_activate`).
+    Unsigned indices: no negative-index test, so the loops vectorise."""
     count = 0
     if k > k_real:
         convolve(plans, spectrum, kernel)
