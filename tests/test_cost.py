@@ -124,7 +124,8 @@ def test_a_config_that_is_not_yaml_is_named(tmp_path, capsys):
 def test_another_machine_s_speed_is_the_ratio_of_its_kernels_times(tmp_path, monkeypatch, capsys):
     """Records made on host "there", whose calibration took half the seconds of this machine's for
     the PT exact kernel: this machine's predictions are twice the records' (read exactly off a
-    single record); without "there"'s calibration, the speed is 1 and the output says why."""
+    single record); without "there"'s calibration, the speed is 1 and the output says why, as
+    it says which points count their model's bound for want of a record."""
     import json
     import platform
 
@@ -137,8 +138,11 @@ def test_another_machine_s_speed_is_the_ratio_of_its_kernels_times(tmp_path, mon
     row = recs.iloc[0].to_dict() | {"observable": "sigma", "sigma": 0.5, "steps": 1}
     write_parquet(pd.DataFrame([row]), tmp_path / "run" / "points" / "s" / "p.parquet")
     estimate = ["estimate", str(tmp_path / "c.yaml"), "--results", str(tmp_path / "run"), "--cores", "1"]
+    assert main(["estimate", str(tmp_path / "c.yaml"), "--results", str(tmp_path / "none")]) == 0
+    assert "1 of them without a record of their scene" in capsys.readouterr().out  # the bound, said so
     assert main(estimate) == 0
-    assert "speed 1: no calibration" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "speed 1: no calibration" in out and "without a record" not in out
     for host, seconds in ((platform.node(), 2.0), ("there", 1.0)):
         path = cache / "yielding" / "kernels" / f"{host}.json"
         path.parent.mkdir(parents=True, exist_ok=True)

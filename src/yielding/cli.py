@@ -336,6 +336,10 @@ def cmd_estimate(args) -> None:
     wall = makespan(pred["job_s"], args.cores) / 60
     print(f"\n{len(pred)} points: {pred['job_s'].sum() / 3600:.3g} core-hours, {overhead:.2g} s of start-up a job "
           f"included (measured in {args.results}); {how}")  # fmt: skip
+    if bound := int((pred["basis"] == "bound").sum()):
+        print(f"{bound} of them without a record of their scene in {Path(args.results) / 'points'}: each counts "
+              "its model's upper bound (t_max reached), far above a real run; --results RUN reads a run's "
+              "records")  # fmt: skip
     print(f"wall time on {args.cores} cores about {wall:.3g} min")
 
 
