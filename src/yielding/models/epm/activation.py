@@ -318,7 +318,7 @@ def _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins):
     ``T / (2 alpha x_top^(alpha - 1))`` wide, ``x_top = x_cut + shift``: a bin's bound is
     within about ``e^(1/2)`` of its sites' hazards. The far sites are :func:`_far_first`'s.
     Few near sites (under ``DENSE`` of a probe) are marked by one vectorised pass, listed
-    (:func:`_marked`) and binned; many, and every site is binned in one
+    (:func:`_marked`, told the probe's count) and binned; many, and every site is binned in one
     branch-free pass and listed, the far ones in bin ``nb`` past the last, which no candidate
     step resolves. Both give the same bins to the same sites."""
     n = s.size
