@@ -6,8 +6,8 @@ PLAN_LOG is a dry run of the SLURM run (its group jobs are the batches) and SLUR
 plugin's log folder (``.snakemake/slurm_logs``, one ``group_NAME_simulate/JOBID.log`` per
 batch). Each planned batch must be one SLURM job, no point may have gone alone, and as the
 plugin runs a batch's points one after another, its job must have asked for the sum of their
-runtimes, on the CPUs and with the memory of one point (``scontrol show job``, which keeps a
-finished job for MinJobAge seconds).
+runtimes, on the CPUs and with the memory of one point (``scontrol show job``: the test's
+cluster sets MinJobAge=0, so that it keeps every finished job).
 """
 
 import re
@@ -42,8 +42,9 @@ def minutes(time_limit: str) -> int:
 
 
 def slurm_job(job_id: str) -> dict[str, str]:
-    out = subprocess.run(["scontrol", "-o", "show", "job", job_id], capture_output=True, text=True, check=True)
-    return dict(item.split("=", 1) for item in out.stdout.split() if "=" in item)
+    """What ``scontrol show job`` says of ``job_id``; empty when SLURM no longer knows it."""
+    out = subprocess.run(["scontrol", "-o", "show", "job", job_id], capture_output=True, text=True)
+    return dict(item.split("=", 1) for item in out.stdout.split() if "=" in item) if out.returncode == 0 else {}
 
 
 def problems(batches: dict[str, list[dict]], logs: Path, job=slurm_job) -> list[str]:
@@ -57,8 +58,11 @@ def problems(batches: dict[str, list[dict]], logs: Path, job=slurm_job) -> list[
     for name in sorted(batches.keys() | submitted.keys()):
         # (minutes, CPUs, memory) of each batch
         expected = sorted((b["runtime"], b["cpus"], f"{b['mem_mb']}M") for b in batches.get(name, []))
-        jobs = [job(i) for i in submitted.get(name, [])]
-        granted = sorted((minutes(j["TimeLimit"]), int(j["NumCPUs"]), j["MinMemoryNode"]) for j in jobs)
+        jobs = {i: job(i) for i in submitted.get(name, [])}
+        out += [f"{name}: SLURM no longer knows job {i} (purged after MinJobAge?)" for i, j in jobs.items() if not j]
+        if not all(jobs.values()):
+            continue
+        granted = sorted((minutes(j["TimeLimit"]), int(j["NumCPUs"]), j["MinMemoryNode"]) for j in jobs.values())
         if granted != expected:
             out.append(f"{name}: SLURM jobs {submitted.get(name, [])} got {granted}, planned {expected}")
     return out

@@ -82,3 +82,9 @@ def test_a_missing_batch_and_a_lone_point_fail(logs):
 
 def test_no_batches_at_all_fail(tmp_path):
     assert problems({}, tmp_path) == ["no batches planned"]
+
+
+def test_a_job_slurm_no_longer_knows_fails_by_name(logs):
+    jobs = {"4": ("00:02:00", "1", "1000M")}
+    found = problems(planned_batches(PLAN), logs, lambda i: granted(jobs)(i) if i in jobs else {})
+    assert found == ["points_pt_omega: SLURM no longer knows job 7 (purged after MinJobAge?)"]
