@@ -7,7 +7,8 @@ plugin's log folder (``.snakemake/slurm_logs``, one ``group_NAME_simulate/JOBID.
 batch). Each planned batch must be one SLURM job, no point may have gone alone, and as the
 plugin runs a batch's points one after another, its job must have asked for the sum of their
 runtimes, on the CPUs and with the memory of one point (``scontrol show job``: the test's
-cluster sets MinJobAge=0, so that it keeps every finished job).
+cluster sets MinJobAge=65000 s, so that it keeps every finished job: 0, which the manual
+says turns purging off, stands for 2 s in SLURM 22.05).
 """
 
 import re
