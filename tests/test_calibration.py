@@ -1,11 +1,12 @@
-"""Error-bar calibration: the scatter ratio's law, and real models whose stated errors match the
-scatter of independent replicas."""
+"""Error-bar calibration: the scatter ratio's law, real models whose stated errors match the
+scatter of independent replicas, and the pulls of a curve's divided differences."""
 
 import numpy as np
 import pytest
+from scipy import stats
 
 from conftest import model_defaults
-from yielding.calibration import calibrate, scatter_ratio
+from yielding.calibration import calibrate, difference_pulls, null_ratios, pull_ratio, scatter_ratio
 from yielding.cli import main
 from yielding.config import accuracy
 
@@ -59,3 +60,43 @@ def test_the_command_writes_its_summary(tmp_path, capsys):
     assert main(args) == 0
     assert "ratio" in capsys.readouterr().out and out.stat().st_size > 0
     assert main([*args[:-4], "--replicas", "2", "--out", str(out)]) == 2
+
+
+def test_divided_differences_vanish_on_polynomials_of_lower_degree():
+    """The order-k divided difference of x^k is 1 and of any lower power 0, at any spacing."""
+    x = np.cumsum(np.random.default_rng(2).uniform(0.1, 1.0, 9))
+    err = np.full(9, 1.0)
+    for k in (3, 5):
+        norm = difference_pulls(x, x**k, err, k)  # 1 / |c| in each window
+        for p in range(k):
+            assert np.allclose(difference_pulls(x, x**p, err, k) / norm, 0.0, atol=1e-6)
+        c = np.array([1.0 / np.prod([x[j] - x[m] for m in range(k + 1) if m != j]) for j in range(k + 1)])
+        assert norm[0] == pytest.approx(1.0 / np.sqrt(np.sum(c**2)))
+    assert difference_pulls(x[:3], x[:3], err[:3], 3).size == 0
+
+
+def test_the_null_law_of_one_window_per_curve_is_chi2():
+    """Curves of k + 1 points give one pull each, independent: M ratio^2 ~ chi2(M)."""
+    rng = np.random.default_rng(3)
+    curves = [(np.sort(rng.uniform(0, 1, 6)), rng.uniform(0.5, 2.0, 6)) for _ in range(20)]
+    law = null_ratios(curves, 5, draws=4000, seed=4) ** 2 * 20
+    assert np.quantile(law, [0.05, 0.5, 0.95]) == pytest.approx(stats.chi2.ppf([0.05, 0.5, 0.95], 20), rel=0.05)
+
+
+def test_pulls_of_a_smooth_curve_measure_the_scale_of_its_errors():
+    """40 curves of 13 points on exp(x) with stated errors e: honest errors lie inside the null
+    law's central 99.8 % (a false failure in 1 in 500 data sets); errors stated 1.5 times too
+    small or too large fall outside it (the law's width at 196 overlapping pulls: 0.85 to 1.16)."""
+    rng = np.random.default_rng(5)
+    x = np.linspace(0.0, 1.0, 13)
+    e = np.full(13, 0.01)
+    low, high = np.quantile(null_ratios([(x, e)] * 40, 6, draws=2000, seed=6), [0.001, 0.999])
+
+    def ratio(scale):
+        return pull_ratio(
+            np.concatenate([difference_pulls(x, np.exp(x) + scale * rng.normal(0, e), e, 6) for _ in range(40)])
+        )
+
+    assert low <= ratio(1.0) <= high
+    assert not low <= ratio(1.5) <= high
+    assert not low <= ratio(1 / 1.5) <= high
