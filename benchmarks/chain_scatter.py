@@ -12,7 +12,7 @@ so their pulls are correlated). For a stress-driven model the curve is ``log gdo
 ``sigma`` against ``log gdot``. A row per temperature, one pooling each flow curve's T > 0 (a
 T = 0 curve ends at sigma_c, where no polynomial fits), and one pooling all the files.
 
-    python benchmarks/chain_scatter.py FLOWCURVE.parquet ... [--orders 5 6 7] [--min-snr 5]
+    python benchmarks/chain_scatter.py FLOWCURVE.parquet ... [--orders 3 5 7] [--min-snr 5]
 """
 
 import argparse
@@ -54,7 +54,7 @@ def pulls(curves, orders, band: bool = False) -> dict:
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("flowcurves", nargs="+", type=Path)
-    ap.add_argument("--orders", type=int, nargs="+", default=[5, 6, 7])
+    ap.add_argument("--orders", type=int, nargs="+", default=[3, 5, 7])
     ap.add_argument("--min-snr", type=float, default=5.0)
     ap.add_argument("--out", default="results/benchmarks/chain_scatter.parquet")
     args = ap.parse_args()

@@ -18,8 +18,8 @@ BENCHMARKS = {
     "epm_instantaneous_dt.parquet": ("Instantaneous EPM: the thermal branch against dt",
                                      "python benchmarks/epm_instantaneous.py --study dt"),
     "calibrate_errors.parquet": ("Error bars against the scatter of replicas", "python benchmarks/calibrate_errors.py"),
-    "chain_scatter.parquet": ("Error bars against the scatter of a flow curve's points",
-                              "python benchmarks/chain_scatter.py results/flowcurves/ham_*.parquet"),
+    "chain_scatter.parquet": ("Error bars against the scatter of a flow curve's points (config/ham_chains.yaml)",
+                              "python benchmarks/chain_scatter.py results/ham_chains/flowcurves/ham_*.parquet"),
 }  # fmt: skip
 
 
