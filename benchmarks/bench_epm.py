@@ -20,7 +20,9 @@
    that they leave the model's chain bit for bit): the activation pass with the durations it
    draws, the renewal of the events that end, the update (the pair, adding the field, the
    sum). Beside them the bare pair and the random numbers a step must draw (one Exp(1) per
-   activation and per renewal) at their cost drawn alone: medians of 5 rounds.
+   activation and per renewal) at their cost drawn alone: medians of 5 rounds. And a floor:
+   the pair, the draws, and one pass doing all the rest a step must do to its arrays
+   (``_floor_pass``: a bound on any implementation, as memory moves, not the model).
 
     python benchmarks/bench_epm.py [--sizes 128 256 512] [--rates 1e-3 1e-4 1e-5] [--L 128]
                                    [--dt 0.1] [--rel-err 3e-3] [--temperatures 0 0.001 0.01]
@@ -160,6 +162,28 @@ def _timed_steps(r, m, a, rng, steps, sum_s, ns, counts):
     return steps, sum_s
 
 
+@njit(fastmath=True)
+def _floor_pass(field, s, sy, active, off, step, load, src, marks):
+    """The least a T = 0 step of finite events must do outside the pair and the draws, as one
+    pass (a bound, not the model: reordered sums): add the field to ``s`` and sum it, find the
+    events that end with ``step`` and the next step's activations, and set its sources.
+    Returns the sum and the marks."""
+    t, count = 0.0, 0
+    for i in range(s.size):
+        v = s[i] + field[i]
+        s[i] = v
+        t += v
+        w = v + load
+        on = active[i]
+        end = on & (off[i] <= step)
+        new = (sy[i] - w <= 0.0) & (on ^ True)
+        mark = end | new
+        marks[i] = mark
+        src[i] = w if (on ^ end) | new else 0.0
+        count += np.int64(mark)
+    return t, count
+
+
 def parts_row(L: int, rounds: int = 5) -> dict:
     """The T = 0 fixed step of :func:`fixed_step_row` against its parts timed inside it (us
     per step), and the random numbers it must draw (one Exp(1) per activation, one per
@@ -175,6 +199,9 @@ def parts_row(L: int, rounds: int = 5) -> dict:
         setattr(twin, name, value.copy() if isinstance(value, np.ndarray) else value)
     twin.rng.bit_generator.state = system.rng.bit_generator.state
     a, rows = system._arrays(), []
+    field = np.zeros(L * L)  # the floor's pass on copies of the model's arrays (a zero field: s stays put)
+    scratch = (field, a.s.copy(), a.sy.copy(), a.active.copy(), a.off.copy(), system.steps, 0.0, np.zeros(L * L),
+               np.zeros(L * L, np.bool_))  # fmt: skip
     for i in range(rounds):
         ns, counts = np.zeros(3), np.zeros(2)
         system.steps, system.sum_s = _timed_steps(r, system._model, a, system.rng, system.steps, system.sum_s, ns,
@@ -185,7 +212,8 @@ def parts_row(L: int, rounds: int = 5) -> dict:
                 raise RuntimeError("bench_epm --parts: the timed steps left the model's chain")
         rows.append({"step_us": seconds_per_step(system, r) * 1e6, "activation_us": ns[0] / r / 1e3,
                      "renewal_us": ns[1] / r / 1e3, "update_us": ns[2] / r / 1e3, "parts_us": ns.sum() / r / 1e3,
-                     "fft_pair_us": seconds_per(system.fft.fft_pair, r) * 1e6, "draws": counts.sum() / r})  # fmt: skip
+                     "fft_pair_us": seconds_per(system.fft.fft_pair, r) * 1e6, "draws": counts.sum() / r,
+                     "floor_pass_us": seconds_per(lambda: _floor_pass(*scratch), r) * 1e6})  # fmt: skip
     row = pd.DataFrame(rows).median().to_dict()
     rng = np.random.default_rng(0)
     _exponentials(rng, 1)
@@ -194,7 +222,8 @@ def parts_row(L: int, rounds: int = 5) -> dict:
     draws_us = row["draws"] * (time.perf_counter() - t) / 100_000 * 1e6
     bare = row["fft_pair_us"]
     return {"L": L, **row, "update_less_pair_us": row["update_us"] - bare, "draws_us": draws_us,
-            "step_over_pair": row["step_us"] / bare, "pair_and_draws_over_pair": 1 + draws_us / bare}  # fmt: skip
+            "step_over_pair": row["step_us"] / bare, "pair_and_draws_over_pair": 1 + draws_us / bare,
+            "floor_over_pair": 1 + (draws_us + row["floor_pass_us"]) / bare}  # fmt: skip
 
 
 def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
