@@ -38,9 +38,8 @@ def curve(points: pd.DataFrame, min_snr: float) -> tuple[np.ndarray, np.ndarray,
 
 
 def pulls(curves, orders, band: bool = False) -> dict:
-    """Pulls and ratio at each order of one curve ``(x, y, err)`` or, pooled, of a list of them;
-    with ``band`` the 95 % interval of the errors' scale (the ratio over the law's quantiles)."""
-    curves = [curves] if isinstance(curves, tuple) else curves
+    """Pulls and ratio at each order of the ``curves`` (``(x, y, err)`` each), pooled; with
+    ``band`` the 95 % interval of the errors' scale (the ratio over the law's quantiles)."""
     out = {}
     for k in orders:
         z = np.concatenate([difference_pulls(x, y, e, k) for x, y, e in curves])
@@ -64,7 +63,7 @@ def main():
         for T, points in pd.read_parquet(path).groupby("T"):
             curves[T] = curve(points, args.min_snr)
             rows.append(
-                {"flowcurve": path.stem, "T": f"{T:g}", "points": len(curves[T][0])} | pulls(curves[T], args.orders)
+                {"flowcurve": path.stem, "T": f"{T:g}", "points": len(curves[T][0])} | pulls([curves[T]], args.orders)
             )
         pooled = [c for T, c in curves.items() if T > 0]
         everything += pooled
