@@ -167,7 +167,7 @@ def _floor_pass(field, s, sy, active, off, step, load, src, marks):
     """The least a T = 0 step of finite events must do outside the pair and the draws, as one
     pass (a bound, not the model: reordered sums): add the field to ``s`` and sum it, find the
     events that end with ``step`` and the next step's activations, and set its sources.
-    Returns the sum and the marks."""
+    Returns the sum and how many sites it marks."""
     t, count = 0.0, 0
     for i in range(s.size):
         v = s[i] + field[i]

@@ -86,7 +86,7 @@ def test_the_null_law_of_one_window_per_curve_is_chi2():
 def test_pulls_of_a_smooth_curve_measure_the_scale_of_its_errors():
     """40 curves of 13 points on exp(x) with stated errors e: honest errors lie inside the null
     law's central 99.8 % (a false failure in 1 in 500 data sets); errors stated 1.5 times too
-    small or too large fall outside it (the law's width at 196 overlapping pulls: 0.85 to 1.16)."""
+    small or too large fall outside it (the law at 280 overlapping pulls: 0.81 to 1.20)."""
     rng = np.random.default_rng(5)
     x = np.linspace(0.0, 1.0, 13)
     e = np.full(13, 0.01)

@@ -10,7 +10,7 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 export PATH="$ROOT/.venv/bin:$PATH"
 CONF=/etc/slurm/slurm.conf # the job step strips SLURM_CONF, so only the default path works
 MARK="# written by yielding tests/slurm/run.sh"
-TIMEOUT=${SLURM_TEST_TIMEOUT:-1800} # seconds for each Snakemake run (the SLURM one took 774 to 834 s)
+TIMEOUT=${SLURM_TEST_TIMEOUT:-1800} # seconds for each Snakemake run (the SLURM one took 774 to 852 s)
 
 fail() {
     echo "test-slurm: $*" >&2
