@@ -5,6 +5,7 @@ import pandas as pd
 import pytest
 
 from yielding.analysis.summary import summary_markdown, summary_table
+from yielding.io import write_parquet
 
 THEORY = {
     "near": {"psi": 0.75, "inv_alpha": 0.5, "paper": {"sigma_c": 0.7142, "beta": 1.5,
@@ -49,6 +50,19 @@ def test_markdown_shows_every_scene_with_its_verdicts():
     assert "0.7 ± 0.01 (window ± 0.05)" in row and "no (d2 = 25.3); with the window: yes (d2 = 1.21)" in row
     assert any(line.startswith("| bare") for line in text.splitlines())
     assert "C = 0.7 ± 0.1" in text and "C = 0.61, kappa = 0.5" in text and "C' = 2.5 ± 0.5" in text
+
+
+def test_markdown_of_a_run_whose_scenes_have_no_paper_values(tmp_path):
+    """The results page reads the summary back with its all-NaN columns dropped: a run whose
+    scenes give no paper values (config/epm_lowT.yaml has no paper beta) shows "-" for them."""
+    from yielding.report import results_page
+
+    tables = summary_table(FITS, {"bare": THEORY["bare"]})
+    # as `yielding summary` writes it
+    table = pd.concat(tables.values(), keys=tables.keys(), names=["table"]).reset_index(level=0)
+    write_parquet(table, tmp_path / "summary.parquet")
+    row = next(line for line in results_page(tmp_path).splitlines() if line.startswith("| bare"))
+    assert "| -, -" in row
 
 
 def test_the_t0_pull_of_a_scene_with_disorder_samples_counts_their_spread():

@@ -170,7 +170,7 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         "theory beta, psi, 1/alpha": [f"{b:.4g}, {p:.4g}, {a:.4g}" for b, p, a in
                                       zip(e["theory_beta"], e["theory_psi"], e["theory_inv_alpha"], strict=True)],
         "paper sigma_c, beta": [", ".join(f"{v:.4g}" if np.isfinite(v) else "-" for v in pair)
-                                for pair in zip(e["paper_sigma_c"], e["paper_beta"], strict=True)],
+                                for pair in zip(e.get("paper_sigma_c", nan), e.get("paper_beta", nan), strict=True)],
         "beta (T = 0) fits theory": _verdict(e, "beta_T0"),
         "psi fits theory": _verdict(e, "psi"),
         "1/alpha fits theory": _verdict(e, "inv_alpha"),
@@ -218,7 +218,8 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
                 "scene": r["scene"], "form": r["form"],
                 "constants": ", ".join(f"{NAMES[k]} = {_pm(r[k], r[f'{k}_err'])}" for k in keys)
                 + (" (at a bound)" if r["at_bound"] else ""),
-                "paper": ", ".join(f"{NAMES[k]} = {r[f'paper_{k}']:.4g}" for k in keys if np.isfinite(r[f"paper_{k}"])),
+                "paper": ", ".join(f"{NAMES[k]} = {r[f'paper_{k}']:.4g}" for k in keys
+                                   if np.isfinite(r.get(f"paper_{k}", np.nan))),
                 "chi2/dof": f"{r['chi2_dof']:.3g}", "points": int(r["n_points"]),
             })  # fmt: skip
         lines += ["## Master-curve and Johnson-Samwer constants", "",
