@@ -211,15 +211,14 @@ COLLAPSE_SEARCH = {"psi_range": "psi_range", "inv_alpha_range": "inv_alpha_range
 def cmd_fit_collapse(args) -> None:
     import pandas as pd
 
-    from .analysis.collapse_fit import fit_collapse, select
+    from .analysis.collapse_fit import fit_collapse, held_at, select
 
     settings = json.loads(args.settings)
     selection = {k: settings[k] for k in COLLAPSE_SELECTION if k in settings}
     search = {arg: settings[k] for k, arg in COLLAPSE_SEARCH.items() if k in settings}
     theory = (args.theory_psi, args.theory_inv_alpha) if args.theory_psi else None
     if args.sigma_c_from:
-        fit_T0 = read_parquets([args.sigma_c_from]).iloc[0]
-        search["sigma_c"], search["sigma_c_err"] = float(fit_T0["sigma_c"]), float(fit_T0["sigma_c_boot_err"])
+        search |= held_at(read_parquets([args.sigma_c_from]).iloc[0])
     result, landscape = fit_collapse(select(pd.read_parquet(args.flowcurve), **selection), theory=theory, **search)
     row = {**result, "selection": json.dumps(selection), "scene": args.scene, **provenance()}
     write_parquet(pd.DataFrame([row]), args.out)

@@ -20,6 +20,8 @@ BENCHMARKS = {
     "calibrate_errors.parquet": ("Error bars against the scatter of replicas", "python benchmarks/calibrate_errors.py"),
     "chain_scatter.parquet": ("Error bars against the scatter of a flow curve's points (config/ham_chains.yaml)",
                               "python benchmarks/chain_scatter.py results/ham_chains/flowcurves/ham_*.parquet"),
+    "collapse_windows.parquet": ("The free collapse fit in windows T <= T_max (config/epm_lowT.yaml)",
+                                 "python benchmarks/collapse_windows.py results/epm_lowT/flowcurves/epm_*.parquet"),
 }  # fmt: skip
 
 

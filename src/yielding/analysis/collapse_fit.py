@@ -313,6 +313,12 @@ def fit_collapse(
     return result, pd.concat(parts, ignore_index=True)
 
 
+def held_at(fit_T0: pd.Series) -> dict:
+    """The keywords of :func:`fit_collapse` that hold sigma_c at a T = 0 fit's (its bootstrap
+    replicas at draws within that fit's bootstrap error)."""
+    return {"sigma_c": float(fit_T0["sigma_c"]), "sigma_c_err": float(fit_T0["sigma_c_boot_err"])}
+
+
 def _window_fits(c: Curves, search: dict) -> pd.DataFrame:
     """The fit of each of :func:`window_variants` (a row each; one that the fit refuses left out)."""
     rows = []

@@ -24,7 +24,7 @@ def _row(fits: pd.DataFrame, scene: str, fit: str) -> pd.Series | None:
     return rows.iloc[-1] if len(rows) else None
 
 
-def _d2(c: pd.Series, psi: float, inv_alpha: float, window: bool = False) -> float:
+def d2(c: pd.Series, psi: float, inv_alpha: float, window: bool = False) -> float:
     """Mahalanobis distance^2 of the theory's (psi, 1/alpha) from the collapse fit, with the
     bootstrap's errors and correlation (``window``: plus the covariance of the window's systematic
     errors, with the correlation of the variants' shifts)."""
@@ -71,10 +71,10 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
                 row.update({key: c[key], f"{key}_err": c[f"{key}_err"], f"{key}_z": z})
             row.update(sigma_c_collapse=c["sigma_c"], sigma_c_collapse_err=c["sigma_c_err"], S_min=c["S_min"],
                        theory_S=c.get("theory_S", np.nan), collapse_at_bound=bool(c["at_bound"]),
-                       theory_d2=_d2(c, th["psi"], th["inv_alpha"]),
+                       theory_d2=d2(c, th["psi"], th["inv_alpha"]),
                        psi_window_sys=c.get("psi_window_sys", np.nan),
                        inv_alpha_window_sys=c.get("inv_alpha_window_sys", np.nan),
-                       theory_d2_window=_d2(c, th["psi"], th["inv_alpha"], window=True))  # fmt: skip
+                       theory_d2_window=d2(c, th["psi"], th["inv_alpha"], window=True))  # fmt: skip
         out.append(row)
     table = pd.DataFrame(out)
     for z in [k for k in table.columns if k.endswith("_z")]:
