@@ -8,9 +8,10 @@ its figure holds it, or fitted too with ``--free-sigma-c``) gives psi and 1/alph
 bootstrap errors and correlation, their distance d2 to the theory's (psi, 1/alpha) (the
 summary's, :func:`yielding.analysis.summary.d2`; ``consistent``: d2 at most its 95 % bound),
 S_min and S at the theory's exponents; ``--gdot-max`` leaves the higher rates out of every
-window. Each FLOWCURVE is a run's
-``flowcurves/SCENE.parquet``; the T = 0 fit and the theory's exponents come from the same run
-(``fits/SCENE/T0.parquet``, ``summary.parquet``).
+window. Each FLOWCURVE is a run's ``flowcurves/SCENE.parquet``; the T = 0 fit and the theory's
+exponents come from the same run (``fits/SCENE/T0.parquet``, ``summary.parquet``), and the
+table goes to that run's ``benchmarks/collapse_windows.parquet`` (the first FLOWCURVE's run;
+on its results page) unless ``--out`` says otherwise.
 
     python benchmarks/collapse_windows.py FLOWCURVE.parquet ... [--bootstrap 200] [--free-sigma-c] [--gdot-max G]
 """
@@ -51,7 +52,7 @@ def main():
     ap.add_argument("--bootstrap", type=int, default=200)
     ap.add_argument("--free-sigma-c", action="store_true")
     ap.add_argument("--gdot-max", type=float, default=np.inf)
-    ap.add_argument("--out", default="results/benchmarks/collapse_windows.parquet")
+    ap.add_argument("--out", type=Path)
     args = ap.parse_args()
     rows = []
     for path in args.flowcurves:
@@ -63,7 +64,7 @@ def main():
                  for row in windows(pd.read_parquet(path), fit_T0, theory, args.bootstrap, args.gdot_max)]  # fmt: skip
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".4g"))
-    write_parquet(table, args.out)
+    write_parquet(table, args.out or args.flowcurves[0].parent.parent / "benchmarks" / "collapse_windows.parquet")
 
 
 if __name__ == "__main__":
