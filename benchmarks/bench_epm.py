@@ -133,23 +133,23 @@ def _exponentials(rng, r):
 def _timed_steps(r, m, a, rng, steps, sum_s, ns, counts):
     """``r`` T = 0 fixed steps of finite events in the order of the model's loop
     (:func:`loop._run`, :func:`loop._plastic`), the time of each part added to ``ns``: the
-    activation pass with the durations it draws, the renewal of the events that end (the
-    pass marking them, their new thresholds), the update (the pair, the pass adding the
+    activation pass with the durations it draws, the renewal of the events that end (found in
+    the timing wheel, their new thresholds), the update (the pair, the pass adding the
     field, the sum). ``counts`` adds the activations and the renewals. Returns ``(steps,
     sum_s)``."""
     ts = np.zeros(2, np.int64)
+    release._fill_wheel(a.active, a.off, steps, a.wheel)
     for _ in range(r):
         steps += 1
         t0 = _now(ts)
         n_new, k = activation._finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha,
-                                              m.dt, m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.marks,
-                                              a.idx)  # fmt: skip
+                                              m.dt, m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.bits,
+                                              a.wheel)  # fmt: skip
         compact = k <= m.k_real
         if compact:
             release._marked(a.active, a.idx, k)
         t1 = _now(ts)
-        release._renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, steps, rng, True, m.y_min, m.y_scale,
-                       a.marks)  # fmt: skip
+        release._renew_finite(a.sy, a.active, a.off, a.wheel, steps, rng, m.y_min, m.y_scale)
         t2 = _now(ts)
         sum_s, _, _ = release._propagate(a.s, a.src, a.idx, k, m.dt, a.greal, m.k_real, a.plans, a.spectrum,
                                          a.kernel, a.field, a.sy, a.marks, 0.0, False, sum_s, m.g_sum)  # fmt: skip

@@ -261,6 +261,58 @@ def test_finite_events_last_an_exponential_time():
     assert geometric_fit_pvalue(steps, q) > 1e-3
 
 
+@pytest.mark.parametrize("n", [144, 4096])
+def test_finite_events_end_on_their_last_step_in_site_order(n):
+    """The timing wheel (:func:`release._fill_wheel`, :func:`release._renew_finite`) ends, step
+    by step, exactly the active sites whose last step it is, their new thresholds drawn in
+    site order: against the pass over every site, with the same draws (NumPy's exponentials,
+    which Numba's generator reproduces). Events last up to 300 steps, several turns of the
+    wheel's slots, and five have a last step already past; ``n`` = 144 has a last word of 16
+    sites."""
+    rng = np.random.default_rng(n)
+    active = rng.random(n) < 0.8
+    off = np.where(active, 10 + rng.integers(0, 300, n), 0)
+    off[np.flatnonzero(active)[:5]] = 3  # past already (a state set by hand): they end at the next step
+    sy = rng.random(n)
+    wheel = np.zeros((release.WHEEL, -(-n // 64)), dtype=np.uint64)
+    release._fill_wheel(active, off, 9, wheel)
+    want_active, want_sy = active.copy(), sy.copy()
+    draws, reference = np.random.default_rng(1), np.random.default_rng(1)
+    for step in range(10, 320):
+        release._renew_finite(sy, active, off, wheel, step, draws, 1.0, 0.1)
+        ends = np.flatnonzero(want_active & (off <= step))
+        want_active[ends] = False
+        want_sy[ends] = 1.0 + 0.1 * reference.standard_exponential(len(ends))
+        assert np.array_equal(active, want_active) and np.array_equal(sy, want_sy), step
+    assert not active.any() and not wheel.any()
+
+
+@pytest.mark.parametrize("L", [12, 64])
+def test_a_zero_temperature_step_of_finite_events_starts_the_crossing_sites_in_site_order(L):
+    """:func:`activation._finite_sources` at T = 0: the inactive sites at or past their
+    thresholds start, their durations ``ceil(E / rate)`` drawn in site order, each in the
+    wheel's slot of its last step; every active site's source is its stress."""
+    n, step, load, rate = L * L, 5, 0.3, 0.05
+    rng = np.random.default_rng(L)
+    s, sy = rng.random(n), 1.0 + 0.1 * rng.standard_exponential(n)
+    active = rng.random(n) < 0.5
+    off = np.where(active, step + rng.integers(0, 50, n), 0)
+    src, bits = np.full(n, np.nan), np.zeros(-(-n // 64), dtype=np.uint64)
+    wheel = np.zeros((release.WHEEL, bits.size), dtype=np.uint64)
+    new = np.flatnonzero(~active & (sy - (s + load) <= 0.0))
+    want_off = off.copy()
+    want_off[new] = step + np.maximum(1, np.ceil(np.random.default_rng(2).standard_exponential(len(new)) / rate)) - 1
+    started, k = activation._finite_sources(s, sy, active, off, load, step, np.random.default_rng(2), 0.0, 2.0, 0.05,
+                                            0.0, 0.0, False, rate, src, bits, wheel)  # fmt: skip
+    assert 0 < started == len(new) < n // 2 and k == active.sum()
+    assert active[new].all() and np.array_equal(off, want_off)
+    assert np.array_equal(src, np.where(active, s + load, 0.0))
+    slots = np.zeros_like(wheel)
+    for i in new:
+        slots[want_off[i] % release.WHEEL, i // 64] |= np.uint64(1) << np.uint64(i % 64)
+    assert np.array_equal(wheel, slots)
+
+
 def run_point(integrator, T, gdot, seed=1, L=16, rel_err=1e-3, **kw):
     system = epm.make_system(params(L=L, integrator=integrator, **kw), T, gdot, seed=seed)
     return system, run_to_steady_state(system, accuracy(rel_err=rel_err, t_max=1e6))

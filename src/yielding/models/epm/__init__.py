@@ -64,6 +64,7 @@ from ...noise import stream
 from ..contract import STARTUP_SECONDS, SystemBase, check_lattice
 from .activation import CUT, stretch_scratch
 from .loop import RUN_MIN, Counters, _Arrays, _Model, _run
+from .release import WHEEL
 
 EVENTS = ("instantaneous", "finite")
 INTEGRATORS = ("auto", "fixed", "event")
@@ -82,7 +83,7 @@ class EPMSystem(SystemBase):
     """
 
     STATE = ("s", "sy", "active", "off", "marks", *Counters._fields[:4], "_acc", "_fill", "_quiet", "_run", "_streak")
-    SCRATCH = ("_idx", "_near_mask", "_near", "_bins")
+    SCRATCH = ("_idx", "_near_mask", "_near", "_bins", "_bits", "_wheel")
 
     def __init__(self, params: dict, T: float, gdot: float, rng: np.random.Generator, state=None):
         self.params = dict(params)
@@ -110,6 +111,8 @@ class EPMSystem(SystemBase):
         self.v = self.gdot * self.dt  # loading per step (mu = 1)
         self.marks = np.zeros(self.N, dtype=np.bool_)
         self._idx = np.zeros(self.N, dtype=np.int64)
+        words = -(-self.N // 64) if self.finite else 0  # finite events: a bit per site
+        self._bits, self._wheel = np.zeros(words, dtype=np.uint64), np.zeros((WHEEL, words), dtype=np.uint64)
         self._near_mask, self._near, self._bins = stretch_scratch(self.N if self.event_driven else 0)
         if state is None:
             self.s = np.zeros(self.N)
@@ -145,8 +148,8 @@ class EPMSystem(SystemBase):
     def _arrays(self) -> _Arrays:
         fft = self.fft
         return _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._near_mask, self._near,
-                       self._bins, self._src, self._field, fft.real, fft.plans, fft.spectrum_reals,
-                       fft.kernel_reals)  # fmt: skip
+                       self._bins, self._bits, self._wheel, self._src, self._field, fft.real, fft.plans,
+                       fft.spectrum_reals, fft.kernel_reals)  # fmt: skip
 
     def _compiled(self, n_samples: int, out: np.ndarray, max_steps: int) -> tuple[int, int]:
         arrays = self._arrays()

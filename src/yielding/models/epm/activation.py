@@ -7,9 +7,10 @@ docstring)."""
 import math
 
 import numpy as np
+from numba.cpython.unsafe.numbers import trailing_zeros
 
 from ...sources import njit
-from .release import _marked
+from .release import _enter, _marked
 
 CUT = 20.0  # sites with (sigmaY - sigma)^alpha / T > CUT have rates below e^-CUT: thinned
 QUIET, THERMAL, ATHERMAL = 0, 1, 2  # what ends a quiet stretch
@@ -93,31 +94,40 @@ def _activate_listed(s, sy, active, load, rng, T, alpha, dt, x_cut, p_cut, near,
 
 
 @njit(cache=True)
-def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_cut, thermal, rate, src, marks, idx):
+def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_cut, thermal, rate, src, bits, wheel):
     """A step of finite events, in one pass: the inactive sites that activate (as
     :func:`_activate` decides, the far sites' candidates met in the pass), each for a
     Geometric(1 - e^-rate) number of steps, ``ceil(E / rate)`` with E ~ Exp(1), its last step
-    in ``off``; then every active site's plastic rate ``n_i sigma_i / tau`` (tau = 1) into
-    ``src``. Returns ``(activations, active sites)``. At T = 0 the pass draws nothing, so it
-    vectorises: it marks the crossings (``marks``), whose durations are drawn after it, in
-    site order as the pass would (``idx`` is scratch)."""
+    in ``off`` and its event in the timing wheel (:func:`_enter`); then every active site's
+    plastic rate ``n_i sigma_i / tau`` (tau = 1) into ``src``. Returns ``(activations, active
+    sites)``. At T = 0 the pass draws nothing, so it vectorises: it sets a bit per crossing in
+    ``bits`` (a word of 64 sites), whose durations are drawn after it, in site order as the
+    pass would."""
     n = s.size
     count, k = 0, 0
     if not thermal:
-        for i in range(n):
-            v = s[i] + load
-            new = (sy[i] - v <= 0.0) & (not active[i])
-            a = active[i] | new
-            marks[i] = new
-            src[i] = v if a else 0.0
-            count += np.int64(new)
-            k += np.int64(a)
-        if count:
-            for j in range(_marked(marks, idx, count)):
-                i = idx[j]
-                marks[i] = False
+        words = (n + 63) >> 6  # bits.size, but as a bound from n it lets the pass vectorise
+        for w in range(words):
+            base = w << 6
+            m = np.uint64(0)
+            for j in range(min(64, n - base)):
+                i = base + j
+                v = s[i] + load
+                new = (sy[i] - v <= 0.0) & (not active[i])
+                a = active[i] | new
+                src[i] = v if a else 0.0
+                m |= np.uint64(new) << np.uint64(j)
+                k += np.int64(a)
+            bits[w] = m
+        for w in range(words):
+            x = bits[w]
+            while x:
+                i = (w << 6) + trailing_zeros(x)
+                x &= x - np.uint64(1)
                 active[i] = True
                 off[i] = step + max(1, math.ceil(rng.standard_exponential() / rate)) - 1
+                _enter(wheel, i, off[i])
+                count += 1
         return count, k
     far = p_cut > 0.0
     j = rng.geometric(p_cut) - 1 if far else n  # the next far candidate (geometric skips)
@@ -134,6 +144,7 @@ def _finite_sources(s, sy, active, off, load, step, rng, T, alpha, dt, x_cut, p_
             if a:
                 active[i] = True
                 off[i] = step + max(1, math.ceil(rng.standard_exponential() / rate)) - 1
+                _enter(wheel, i, off[i])
                 count += 1
         if i == j:
             j += rng.geometric(p_cut)

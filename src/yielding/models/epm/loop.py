@@ -7,7 +7,7 @@ import numpy as np
 
 from ...sources import njit
 from .activation import QUIET, THERMAL, _activate, _activate_listed, _finite_sources, _quiet_stretch
-from .release import _marked, _propagate, _renew, _sources
+from .release import _fill_wheel, _marked, _propagate, _renew, _renew_finite, _sources
 
 RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
 RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
@@ -78,6 +78,8 @@ class _Arrays(NamedTuple):
     near_mask: np.ndarray  # scratch of a quiet stretch (activation.stretch_scratch)
     near: np.ndarray
     bins: np.ndarray
+    bits: np.ndarray  # scratch: a step's finite events that start, a bit per site (activation._finite_sources)
+    wheel: np.ndarray  # the finite events by their last step (release._fill_wheel): made at each call
     src: np.ndarray
     field: np.ndarray
     greal: np.ndarray
@@ -88,10 +90,11 @@ class _Arrays(NamedTuple):
 
 @njit(cache=True)
 def _plastic(m, a, rng, step, sum_s, ffts, k):
-    """The plastic part of step ``step``, whose activations are in ``marks`` (finite events:
-    whose ``k`` active sites :func:`_finite_sources` has set, and listed in ``idx`` here only
-    for an update in real space; instantaneous events: about ``k`` activations, which picks
-    how :func:`_marked` lists them).
+    """The plastic part of step ``step``: finite events, whose ``k`` active sites
+    :func:`_finite_sources` has set (listed in ``idx`` here only for an update in real space),
+    those that end leaving the wheel (:func:`_renew_finite`); instantaneous events, whose
+    activations are in ``marks`` (about ``k`` of them, which picks how :func:`_marked` lists
+    them).
     Returns ``(sources, sum_s, ffts, ready)``; for instantaneous events the sources are the
     activations. At T = 0 with instantaneous events ``marks`` then hold the next step's
     activations, ``ready`` of them (found in the update's pass, as :func:`_activate` would:
@@ -108,12 +111,12 @@ def _plastic(m, a, rng, step, sum_s, ffts, k):
         mark = not (m.thermal or m.finite)  # the next step's activations, found in the update's pass
         nxt = load + m.v
         if m.finite:  # the events that end renew before the update (which reads none of their arrays): still cached
-            _renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, step, rng, True, m.y_min, m.y_scale, a.marks)
+            _renew_finite(a.sy, a.active, a.off, a.wheel, step, rng, m.y_min, m.y_scale)
         sum_s, fft, ready = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
                                        a.field, a.sy, a.marks, nxt, mark, sum_s, m.g_sum)  # fmt: skip
         ffts += fft
         if not m.finite:
-            _renew(a.sy, a.active, a.off, a.src, a.idx, k, compact, step, rng, False, m.y_min, m.y_scale, a.marks)
+            _renew(a.sy, a.src, a.idx, k, rng, m.y_min, m.y_scale)
         if not mark:
             return k, sum_s, ffts, -1
         for j in range(k):  # the sources have new thresholds
@@ -156,6 +159,8 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
     """
     steps, sum_s, events, ffts, acc, fill, quiet, run, streak = counters
     n = a.s.size
+    if m.finite:
+        _fill_wheel(a.active, a.off, steps, a.wheel)
     done, full, n_new, ready = 0, 0, 0, -1  # ready: the next full step's activations, if already marked
     listed = -1  # the near sites that hold the next full step's candidates, if a stretch listed them
     while True:
@@ -195,7 +200,7 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
         k = 0  # finite events: the active sites
         if m.finite:
             n_new, k = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
-                                       m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.marks, a.idx)  # fmt: skip
+                                       m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.bits, a.wheel)  # fmt: skip
         elif listed >= 0:  # after a stretch that ends athermally: its near sites are the only candidates
             n_new = _activate_listed(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
                                      a.near, listed, a.marks)  # fmt: skip

@@ -1,6 +1,6 @@
 """The plastic update of the elasto-plastic model: the sources of a step, ``s += scale G * src``
 in real space for a few sources or by one FFT pair, and the new thresholds of the sites whose
-events end."""
+events end (finite events: found in a timing wheel, :func:`_fill_wheel`)."""
 
 import numpy as np
 from numba.cpython.unsafe.numbers import trailing_zeros
@@ -9,6 +9,7 @@ from ...eshelby import convolve
 from ...sources import njit
 
 DENSE_MARKS = 32  # more than one mark in DENSE_MARKS sites: listed by one store per site
+WHEEL = 64  # slots of the timing wheel of finite events (a power of 2)
 
 
 @njit(cache=True)
@@ -134,27 +135,48 @@ def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, fi
 
 
 @njit(cache=True)
-def _renew(sy, active, off, src, idx, k, compact, step, rng, finite, y_min, y_scale, marks):
-    """New thresholds after the update: for the sites that just released (instantaneous, and
-    their sources back to zero) or whose event ends with this step (finite). The sites are
-    ``idx[:k]``; with finite events and not ``compact``, the active sites whose event ends,
-    marked by a vectorised pass and listed in site order (the same draws as a pass over all)."""
-    if not finite:
-        for j in range(k):
-            i = idx[j]
-            sy[i] = y_min + y_scale * rng.standard_exponential()
-            src[i] = 0.0
-        return
-    if not compact:
-        ends = 0
-        for i in range(sy.size):
-            end = active[i] & (off[i] <= step)
-            marks[i] = end
-            ends += np.int64(end)
-        k = _marked(marks, idx, ends)
+def _renew(sy, src, idx, k, rng, y_min, y_scale):
+    """New thresholds, and their sources back to zero, for the ``k`` sites ``idx[:k]`` that just
+    released (instantaneous events)."""
     for j in range(k):
         i = idx[j]
-        marks[i] = False
-        if off[i] <= step:
-            active[i] = False
-            sy[i] = y_min + y_scale * rng.standard_exponential()
+        sy[i] = y_min + y_scale * rng.standard_exponential()
+        src[i] = 0.0
+
+
+@njit(cache=True, inline="always")
+def _enter(wheel, i, last):
+    """Site i's event, whose last step is ``last``, into the wheel: bit ``i mod 64`` of word
+    ``i // 64`` of slot ``last mod WHEEL``."""
+    wheel[last & (wheel.shape[0] - 1), i >> 6] |= np.uint64(1) << np.uint64(i & 63)
+
+
+@njit(cache=True)
+def _fill_wheel(active, off, steps, wheel):
+    """The timing wheel of the finite events after step ``steps``: each active site in the slot
+    of its last step ``off_i`` (of the next step, ``steps + 1``, if that is later), a bit per site.
+    A function of the state alone, so a resumed run rebuilds it as it was."""
+    wheel[:] = 0
+    for i in range(active.size):
+        if active[i]:
+            _enter(wheel, i, max(off[i], steps + 1))
+
+
+@njit(cache=True)
+def _renew_finite(sy, active, off, wheel, step, rng, y_min, y_scale):
+    """The finite events that end with ``step``: of the sites in its slot of the wheel (every
+    active site whose last step is ``step`` modulo the slots), those whose last step it is
+    leave the slot, inactive with new thresholds drawn in site order."""
+    row = wheel[step & (wheel.shape[0] - 1)]
+    for w in range(row.size):
+        x = row[w]
+        kept = x
+        while x:
+            b = trailing_zeros(x)
+            x &= x - np.uint64(1)
+            i = (w << 6) + b
+            if off[i] <= step:
+                active[i] = False
+                sy[i] = y_min + y_scale * rng.standard_exponential()
+                kept ^= np.uint64(1) << np.uint64(b)
+        row[w] = kept
