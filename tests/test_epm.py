@@ -274,7 +274,7 @@ def test_finite_events_end_on_their_last_step_in_site_order(n):
     off = np.where(active, 10 + rng.integers(0, 300, n), 0)
     off[np.flatnonzero(active)[:5]] = 3  # past already (a state set by hand): they end at the next step
     sy = rng.random(n)
-    wheel = np.zeros((release.WHEEL, -(-n // 64)), dtype=np.uint64)
+    wheel = np.zeros((-(-n // 64), release.WHEEL), dtype=np.uint64)
     release._fill_wheel(active, off, 9, wheel)
     want_active, want_sy = active.copy(), sy.copy()
     draws, reference = np.random.default_rng(1), np.random.default_rng(1)
@@ -298,7 +298,7 @@ def test_a_zero_temperature_step_of_finite_events_starts_the_crossing_sites_in_s
     active = rng.random(n) < 0.5
     off = np.where(active, step + rng.integers(0, 50, n), 0)
     src, bits = np.full(n, np.nan), np.zeros(-(-n // 64), dtype=np.uint64)
-    wheel = np.zeros((release.WHEEL, bits.size), dtype=np.uint64)
+    wheel = np.zeros((bits.size, release.WHEEL), dtype=np.uint64)
     new = np.flatnonzero(~active & (sy - (s + load) <= 0.0))
     want_off = off.copy()
     want_off[new] = step + np.maximum(1, np.ceil(np.random.default_rng(2).standard_exponential(len(new)) / rate)) - 1
@@ -309,7 +309,7 @@ def test_a_zero_temperature_step_of_finite_events_starts_the_crossing_sites_in_s
     assert np.array_equal(src, np.where(active, s + load, 0.0))
     slots = np.zeros_like(wheel)
     for i in new:
-        slots[want_off[i] % release.WHEEL, i // 64] |= np.uint64(1) << np.uint64(i % 64)
+        slots[i // 64, want_off[i] % release.WHEEL] |= np.uint64(1) << np.uint64(i % 64)
     assert np.array_equal(wheel, slots)
 
 

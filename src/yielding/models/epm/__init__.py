@@ -112,7 +112,7 @@ class EPMSystem(SystemBase):
         self.marks = np.zeros(self.N, dtype=np.bool_)
         self._idx = np.zeros(self.N, dtype=np.int64)
         words = -(-self.N // 64) if self.finite else 0  # finite events: a bit per site
-        self._bits, self._wheel = np.zeros(words, dtype=np.uint64), np.zeros((WHEEL, words), dtype=np.uint64)
+        self._bits, self._wheel = np.zeros(words, dtype=np.uint64), np.zeros((words, WHEEL), dtype=np.uint64)
         self._near_mask, self._near, self._bins = stretch_scratch(self.N if self.event_driven else 0)
         if state is None:
             self.s = np.zeros(self.N)

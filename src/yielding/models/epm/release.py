@@ -147,8 +147,9 @@ def _renew(sy, src, idx, k, rng, y_min, y_scale):
 @njit(cache=True, inline="always")
 def _enter(wheel, i, last):
     """Site i's event, whose last step is ``last``, into the wheel: bit ``i mod 64`` of word
-    ``i // 64`` of slot ``last mod WHEEL``."""
-    wheel[last & (wheel.shape[0] - 1), i >> 6] |= np.uint64(1) << np.uint64(i & 63)
+    ``i // 64`` in slot ``last mod WHEEL`` (``wheel[i // 64, slot]``: a word's slots side by
+    side, so events that start in site order write near each other)."""
+    wheel[i >> 6, last & (wheel.shape[1] - 1)] |= np.uint64(1) << np.uint64(i & 63)
 
 
 @njit(cache=True)
@@ -167,9 +168,9 @@ def _renew_finite(sy, active, off, wheel, step, rng, y_min, y_scale):
     """The finite events that end with ``step``: of the sites in its slot of the wheel (every
     active site whose last step is ``step`` modulo the slots), those whose last step it is
     leave the slot, inactive with new thresholds drawn in site order."""
-    row = wheel[step & (wheel.shape[0] - 1)]
-    for w in range(row.size):
-        x = row[w]
+    slot = step & (wheel.shape[1] - 1)
+    for w in range(wheel.shape[0]):
+        x = wheel[w, slot]
         kept = x
         while x:
             b = trailing_zeros(x)
@@ -179,4 +180,4 @@ def _renew_finite(sy, active, off, wheel, step, rng, y_min, y_scale):
                 active[i] = False
                 sy[i] = y_min + y_scale * rng.standard_exponential()
                 kept ^= np.uint64(1) << np.uint64(b)
-        row[w] = kept
+        wheel[w, slot] = kept
