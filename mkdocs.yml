@@ -8,6 +8,9 @@ theme:
   name: material
 markdown_extensions:
   - tables
+  # $...$ and $$...$$ to MathML at build time (latex2mathml): browsers draw it with no script
+  # and no download, so the equations render offline.
+  - l2m4m:LaTeX2MathMLExtension
   - toc:
       permalink: true
 nav:

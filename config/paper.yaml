@@ -1,4 +1,4 @@
-# The paper's scale, for a cluster (see README: running on a cluster).
+# The paper's scale, for a cluster (see docs/cluster.md, "Running on a cluster").
 # PT: more temperatures, strain rates down to 1e-5 and 0.1 % (cuspy) to 0.5 % (smooth,
 # omega) standard errors. Thousands of CPU hours for the smooth and omega scenes.
 results: results
