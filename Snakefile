@@ -25,14 +25,16 @@ include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/study.smk"
+include: "workflow/rules/sizes.smk"
 
 
 rule all:
     default_target: True
     input:
         all_figures(),
-        f"{RESULTS}/summary.md",
-        f"{RESULTS}/summary.parquet",
+        layout.summary(RESULTS, "md"),
+        layout.summary(RESULTS, "parquet"),
+        rules.exponents.output,
 
 
 # Short targets: `snakemake --cores 2 fig06` for results/figures/fig06_1pla1.pdf (and its .png
@@ -43,5 +45,5 @@ for _fig in config["figures"]:
         name:
             _fig.split("_")[0]
         input:
-            [f"{RESULTS}/figures/{_fig}.{ext}" for ext in ("pdf", "png", "parquet")],
+            layout.figure_files(RESULTS, _fig),
         localrule: True

@@ -120,7 +120,6 @@ figures:
     panels: [lin, log, collapse]
     caption: "Fig. 1: Hamiltonian model, cuspy potentials, L = 96 (paper: 512); collapse psi = 3/4, alpha = 2"
     claim: "T = 0 follows gdot ~ (sigma - sigma_c)^(3/2) from sigma_c = 0.7142; the flow curves collapse with psi = 3/4, alpha = 2 up to T ~ 0.02"
-    deviation: "sigma_c is about 0.54 with the literal potentials (a normalisation the paper does not state); at L = 96 the T = 0 beta is below 3/2"
   fig02_256smooth:
     kind: flow_collapse
     scenes: [ham_smooth]
@@ -129,7 +128,6 @@ figures:
     panels: [lin, log, collapse]
     caption: "Fig. 2: Hamiltonian model, smooth potentials, L = 64 (paper: 256); collapse psi = 4/3, alpha = 3/2"
     claim: "T = 0 follows gdot ~ (sigma - sigma_c)^2 from sigma_c = 0.6535; collapse with psi = 4/3, alpha = 3/2"
-    deviation: "sigma_c is about 0.08 with the literal smooth potentials (its amplitude is not stated); the exponents are compared"
   fig03_epm_instantaneous:
     kind: flow_collapse
     scenes: [epm_inst]
@@ -137,7 +135,6 @@ figures:
     inv_alpha: 0.5
     caption: "Fig. 3: EPM, instantaneous events, alpha = 2, L = 64 (paper: 2048); collapse psi = 3/4, alpha = 2"
     claim: "with sigma_c = 0.8095 from the T = 0 curve and beta = 3/2 taken as expected, a good collapse with psi = 3/4, alpha = 2"
-    deviation: "L = 64 (paper 2048); the collapse measure S is large at error bars of 0.03 %"
   fig04_epm_finiteduration:
     kind: flow_collapse
     scenes: [epm_finite]
@@ -146,7 +143,6 @@ figures:
     effective_beta: [1.0e-3, 2.0e-2]
     caption: "Fig. 4: EPM, finite events (tau_off = 1), alpha = 2, L = 64; collapse psi = 3/4; inset: effective beta"
     claim: "the collapse with psi = 3/4 is not perfect; an effective beta = 1.42 (psi = 0.71) collapses better"
-    deviation: "L = 64 (paper 2048)"
   fig05_epm_alpha1p5:
     kind: flow_collapse
     scenes: [epm_alpha1p5]
@@ -155,7 +151,6 @@ figures:
     extra_collapses: [{psi: 0.75, inv_alpha: 0.5, title: "wrong collapse"}]
     caption: "Fig. 5: EPM, instantaneous events, alpha = 3/2, L = 64; collapses psi = 1, alpha = 3/2 (right), psi = 3/4, alpha = 2 (wrong)"
     claim: "psi = 1, alpha = 3/2 collapses the curves (beta = 3/2); psi = 3/4, alpha = 2 completely fails"
-    deviation: "L = 64 (paper 2048)"
   fig06_1pla1:
     kind: flow_collapse
     scenes: [pt_cuspy]
@@ -163,7 +158,7 @@ figures:
     inv_alpha: 0.5
     caption: "Fig. 6: PT, cuspy potential, H = 2/3; collapse with omega = 1: psi = 3/4, 1/alpha = 1/2"
     claim: "a very good collapse with psi = 3/4, 1/alpha = 1/2 (omega = 1, beta = 3/2)"
-    deviation: "sigma_c is 0.564 (the paper's a, b and dt are not given); the T = 0 curve is flat below gdot = 1e-3 and rises with the drift b gdot above, outside the theory's regime (beta 1.13)"
+    cause: &pt_cause "the T = 0 pinning force sigma - b gdot is flat at these rates, so the drift, not the noise, sets the flow curve (Measurements: the PT pinning force)"
   fig07_1pla2:
     kind: flow_collapse
     scenes: [pt_smooth]
@@ -171,7 +166,7 @@ figures:
     inv_alpha: 0.6666666666666666
     caption: "Fig. 7: PT, smooth potential, H = 2/3; collapse with omega = 2: psi = 4/3, 1/alpha = 2/3"
     claim: "a very good collapse with psi = 4/3, 1/alpha = 2/3 (omega = 2, beta = 2)"
-    deviation: "as Fig. 6: the drift b gdot, not the noise, sets sigma - sigma_c at the default rates"
+    cause: *pt_cause
   fig10_pt_tau:
     kind: trajectory
     scenes: [pt_tau]
@@ -186,20 +181,18 @@ figures:
     inv_alpha: 0.6
     caption: "Fig. 11: PT, generic potential omega = 3/2, H = 2/3; collapse with psi = 11/10, 1/alpha = 3/5"
     claim: "a good collapse with psi = 11/10, 1/alpha = 3/5 (omega = 3/2)"
-    deviation: "as Fig. 6: the drift b gdot, not the noise, sets sigma - sigma_c at the default rates"
+    cause: *pt_cause
   fig08_JS_form:
     kind: js_form
     scenes: [ham_smooth]
     gdot: [0.002, 0.004, 0.008, 0.016, 0.032]
     caption: "Fig. 8: Hamiltonian, smooth potentials: sigma(T) at fixed gdot; Johnson-Samwer fits, log and regularised forms"
     claim: "sigma(T) at fixed gdot follows the Johnson-Samwer form, better in its regularised version"
-    deviation: "the Hamiltonian smooth sigma_c is not the paper's (see Fig. 2)"
   fig09_log23:
     kind: master_curve
     scenes: [pt_smooth, ham_smooth, epm_inst]
     caption: "Fig. 9: master curves [sigma(gdot, 0) - sigma(gdot, T)] / T^(1/alpha) against gdot / T^psi, theory's exponents"
     claim: "the master curves of PT, Hamiltonian and EPM follow y = [C^-1 ln(C'/x^kappa + 1)]^(1/alpha)"
-    deviation: "the PT master curve is outside its scaling regime (see Fig. 6)"
   # The free collapse fits, one figure per scene: the stress (strain-rate) window is the T = 0
   # fit's; the PT smooth and omega fits leave out T = 0.1, a third of the smooth potential's
   # zero-stress barrier (1/pi), where the flow curves keep no trace of sigma_c.

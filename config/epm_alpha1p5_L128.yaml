@@ -25,7 +25,6 @@ figures:
     extra_collapses: [{psi: 0.75, inv_alpha: 0.5, title: "wrong collapse"}]
     caption: "Fig. 5 at L = 128: EPM, instantaneous events, alpha = 3/2; collapses psi = 1, alpha = 3/2 (right), psi = 3/4, alpha = 2 (wrong)"
     claim: "psi = 1, alpha = 3/2 collapses the curves (beta = 3/2); psi = 3/4, alpha = 2 completely fails"
-    deviation: "L = 128 (paper 2048)"
   fig19_collapse_epm_alpha1p5:
     kind: collapse_quality
     scenes: [epm_alpha1p5]

@@ -27,7 +27,6 @@ figures:
     inv_alpha: 0.5
     caption: "Fig. 3 at L = 128: EPM, instantaneous events, alpha = 2; collapse psi = 3/4, alpha = 2"
     claim: "with sigma_c = 0.8095 from the T = 0 curve and beta = 3/2 taken as expected, a good collapse with psi = 3/4, alpha = 2"
-    deviation: "L = 128 (paper 2048), T <= 0.01"
   fig17_collapse_epm_inst:
     kind: collapse_quality
     scenes: [epm_inst]

@@ -6,6 +6,7 @@ it is refused with that range in the message), what a schema cannot say (non-fin
 ordered ranges), the lattice sizes the models accept, and the ``check-config`` command.
 """
 
+import argparse
 import math
 import subprocess
 import sys
@@ -16,6 +17,7 @@ import yaml
 from test_config import CI, mutated
 
 from conftest import ROOT, model_defaults
+from yielding import cli
 from yielding import config as ycfg
 from yielding.cli import main
 from yielding.eshelby import eshelby_kernel, self_term
@@ -259,7 +261,14 @@ def test_check_config_refuses_bad_files(tmp_path, case):
         assert word in proc.stderr, f"{word!r} not in {proc.stderr}"
 
 
-@pytest.mark.parametrize(("text", "words"), [("", ["(top level) = None", "a mapping"]), (None, ["cannot be read"])])
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("", ["bad.yaml is empty", "mapping"]),
+        ("- a\n- b\n", ["bad.yaml: the top level is list, not a mapping"]),
+        (None, ["bad.yaml cannot be read"]),
+    ],
+)
 def test_check_config_refuses_empty_and_missing_files(tmp_path, capsys, text, words):
     path = tmp_path / "bad.yaml"
     if text is not None:
@@ -277,3 +286,259 @@ def test_shipped_configs_stay_valid(name):
 def test_check_config_accepts_the_ci_config():
     proc = check_config(ROOT / "config" / "ci.yaml")
     assert proc.returncode == 0 and "valid" in proc.stdout
+
+
+# Every command: bad input gets one line on stderr naming the key, value or file, and status 2.
+
+MINIMAL = "scenes:\n  s: {model: pt, temperatures: [0], gdot: [0.01], seed: 1}\nfigures: {}\n"
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    """Inputs of each kind, valid and not: a Parquet table, a config, a state, a text file, a folder."""
+    import pandas as pd
+
+    from yielding.io import save_state
+
+    root = tmp_path_factory.mktemp("inputs")
+    pd.DataFrame({"T": [0.0], "gdot": [0.01], "sigma": [0.5], "sigma_c": [0.4]}).to_parquet(root / "table.parquet")
+    (root / "config.yaml").write_text(MINIMAL)
+    (root / "text.txt").write_text("hello\n")
+    save_state({"foo": np.zeros(2)}, root / "other.npz")
+    (root / "empty").mkdir()
+    return root
+
+
+def one_line(capsys) -> str:
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1, err
+    return lines[0]
+
+
+def bad_case(files, argv: list[str], words: list[str], capsys):
+    argv = [str(a).replace("@", str(files) + "/") for a in argv]
+    assert main(argv) == 2
+    line = one_line(capsys)
+    for word in words:
+        assert word.replace("@", str(files) + "/") in line, f"{word!r} not in {line!r}"
+
+
+SIM = ["simulate", "pt", "gdot=0.1", "--out", "@out.parquet"]
+CASES = {
+    "unknown log level": (["--log-level", "bogus", "check-config", "@config.yaml"], ["--log-level", "'BOGUS'"]),
+    "unknown column": (["show", "@table.parquet", "--columns", "T,nope"], ["--columns", "'nope'", "'T'"]),
+    "a text file as the start state": ([*SIM, "--state-in", "@text.txt"], ["--state-in @text.txt", "not a state"]),
+    "another model's state": ([*SIM, "--state-in", "@other.npz"], ["not a state of this pt point"]),
+    "a text file as the checkpoint": ([*SIM, "--checkpoint", "@text.txt"], ["--checkpoint @text.txt"]),
+    "a text file as FFTW wisdom": ([*SIM, "--fftw-wisdom", "@text.txt"], ["--fftw-wisdom", "@text.txt"]),
+    "zero cores": (["estimate", "@config.yaml", "--results", "@empty", "--cores", "0"], ["--cores", "'0'"]),
+    "negative cores": (["estimate", "@config.yaml", "--results", "@empty", "--cores", "-3"], ["--cores", "'-3'"]),
+    "no results folder": (["estimate", "@config.yaml", "--results", "/nonexistent"], ["--results /nonexistent"]),
+    "a file as the results folder": (["estimate", "@config.yaml", "--results", "@text.txt"], ["--results @text"]),
+    "negative checkpoint period": ([*SIM, "--checkpoint-every", "-5"], ["--checkpoint-every", "'-5'"]),
+    "zero checkpoint period": ([*SIM, "--checkpoint-every", "0"], ["--checkpoint-every", "'0'"]),
+    "a key given twice": (["simulate", "pt", "T=0.01", "T=0.02", *SIM[2:]], ["'T' given twice", "T=0.01", "T=0.02"]),
+    "an empty config": (["estimate", "@text.txt"], ["@text.txt: the top level is str, not a mapping"]),
+    "a config of no text": (["check-config", "@table.parquet"], ["@table.parquet is not a text file"]),
+    "not JSON": (["summary", "--theory", "{nope", "--out", "@o.parquet", "--markdown", "@o.md"], ["--theory"]),
+    "an unknown figure": (
+        ["figure", "f", "@table.parquet", "--spec", '{"kind": "bars"}', "--out", "@f.pdf"],
+        ["--spec", "'bars'"],
+    ),
+    "zero inverse alpha": (
+        [
+            "fit-master-curve",
+            "@table.parquet",
+            "@table.parquet",
+            "--psi",
+            "1",
+            "--inv-alpha",
+            "0",
+            "--out",
+            "@o.parquet",
+        ],
+        ["--inv-alpha", "'0'"],
+    ),
+    "a bad number format": (["show", "@table.parquet", "--floatfmt", "zz"], ["--floatfmt", "'zz'"]),
+    "a missing argument": (["simulate", "pt", "gdot=0.1"], ["yielding simulate:", "--out"]),
+    "an output under a file": (["config-reference", "--out", "@text.txt/ref.md"], ["@text.txt"]),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_bad_input_gets_one_line_and_status_2(files, capsys, case):
+    argv, words = CASES[case]
+    bad_case(files, argv, words, capsys)
+
+
+def test_an_estimate_without_records_says_so_first(files, capsys):
+    assert main(["estimate", str(files / "config.yaml"), "--results", str(files / "empty")]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("no records: upper bounds")
+    assert "at most" in out and "about" not in out.split("\n\n", 1)[1]
+
+
+def test_the_help_is_for_users(capsys):
+    with pytest.raises(SystemExit) as exit:
+        main(["--help"])
+    assert exit.value.code == 0
+    out = capsys.readouterr().out
+    assert "yielding simulate pt" in out and "import" not in out and ":func:" not in out
+
+
+# The generated test: every option of every subcommand of build_parser(), a bad value derived
+# from the parser (its type, choices or metavar), in a command line whose other arguments are
+# valid placeholders. `@` stands for the folder of the `files` fixture.
+
+VALID = {  # a placeholder of each kind: the command gets past it to the option under test
+    ".parquet": "@table.parquet",
+    ".yaml": "@config.yaml",
+    "DIR": "@empty",
+    "JSON": "{}",
+    "MODEL": "pt",
+    "key=value": "gdot=0.1",
+    "NAME": "s",
+    "OUT": "@out/file",
+    "number": "1",
+}
+PLACEHOLDERS = {  # where the kind's placeholder does not get the command as far as the option's use
+    ("figure", "spec"): '{"kind": "trajectory"}',  # reads its inputs first
+    ("study", "spec"): '{"variants": [], "theory": {}}',
+    ("fftw-wisdom", "L"): "4",
+}
+BAD = {  # the bad values of each kind of input
+    ".parquet": ["@missing.parquet", "@text.txt"],  # no such file; a file that is not Parquet
+    ".npz": ["@missing.npz", "@text.txt", "@other.npz"],  # ... not an .npz; an .npz of another model
+    ".yaml": ["@missing.yaml", "@text.txt", "@table.parquet"],  # ... not a mapping; not text
+    "DIR": ["@missing", "@text.txt"],  # no such folder; a file
+    "WISDOM": ["@missing.wisdom", "@text.txt"],
+    "JSON": ["{nope", "[1]"],  # not JSON; not an object
+    "MODEL": ["ising"],
+    "key=value": ["nope", "gdot=0.1 kappa=1", "gdot=0.1 gdot=0.2"],  # not key=value; unknown key; a key twice
+    "choice": ["bogus"],
+}
+FREE_TEXT = {  # options of no type, choices or kind of file: their bad value, or None where any text is fine
+    ("fit-t0", "shape"): "nope",  # one of fits.SHAPES, checked by the fit
+    ("show", "columns"): "T,nope",
+    ("show", "floatfmt"): "zz",
+}
+ALLOWED = {  # values the command accepts, each for a reason; the test checks that argparse takes them
+    # selection bounds on the data: any number (sigma may be negative; a bound past the data selects all)
+    **{
+        ("fit-t0", f"{v}_{end}", x): "a selection bound"
+        for v in ("gdot", "sigma")
+        for end in ("min", "max")
+        for x in ("0", "-3")
+    },
+    ("calibrate-errors", "first_seed", "0"): "seeds start at 0",
+    ("simulate", "checkpoint", "@missing.npz"): "no checkpoint yet: a fresh start (written while running)",
+}
+NOT_REACHED = {  # options read only after work that placeholders cannot get through: each tested elsewhere
+    ("report", "readme"): "read after the results page is made from a whole run's folder",
+}
+# Options whose every value is fine: names recorded with a result (NAME), and the files written
+# (OUT...): a path that cannot be written fails at the end of the work, with one line (CASES above:
+# "an output under a file"), so the generated test does not run the work to get there.
+ANY_VALUE = ("NAME", "OUT")
+UNCLASSIFIED = "<an option of no known kind>"
+
+
+def kind(action) -> str:
+    """The kind of input an option takes, from the parser: its metavar, type or choices."""
+    metavar = action.metavar or ""
+    if action.choices is not None:
+        return "choice"
+    for k in ("OUT", "NAME", "MODEL", "key=value", "DIR", "JSON", "WISDOM"):  # written, a label, ...
+        if metavar.startswith(k):
+            return k
+    for k in (".parquet", ".npz", ".yaml"):  # files read
+        if metavar.endswith(k):
+            return k
+    if getattr(action.type, "__name__", "") == "_json_object":
+        return "JSON"
+    if action.type in (int, float) or hasattr(action.type, "minimum") or action.type in (cli._positive, cli._positives):
+        return "number"
+    return "free"
+
+
+def bad_numbers(action) -> list[str]:
+    if hasattr(action.type, "minimum"):  # cli._integer(minimum): counts, cores, replicas, lattice sizes
+        return sorted({str(action.type.minimum - 1), "0", "-3", "1.5", "x1"})
+    return ["0", "-3", "x1", *(["0.1,x"] if action.type is cli._positives else [])]
+
+
+def subcommands():
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    return {"": parser, **sub.choices}
+
+
+def options(parser):
+    return [a for a in parser._actions if a.nargs != 0 and not isinstance(a, argparse._SubParsersAction)]
+
+
+def placeholder(command: str, action) -> list[str]:
+    value = PLACEHOLDERS.get((command, action.dest), VALID.get(kind(action), "x"))
+    return [value]
+
+
+def command_line(command: str, parser, target, values: list[str]) -> list[str]:
+    """Valid placeholders for every required argument of ``command``, ``values`` for ``target``."""
+    if command == "":  # the top-level options, before a cheap valid command
+        return [target.option_strings[0], *values, "check-config", "@config.yaml"]
+    positional, optional = [], []
+    for action in options(parser):
+        given = values if action is target else placeholder(command, action) if action.required else None
+        if given is None:
+            continue
+        if action.option_strings:
+            optional += [action.option_strings[0], *given]
+        else:
+            positional += given
+    return [command, *positional, *optional]
+
+
+def generated_cases():
+    for command, parser in subcommands().items():
+        for action in options(parser):
+            k = kind(action)
+            if k in ANY_VALUE or (command, action.dest) in NOT_REACHED:
+                continue
+            if k == "number":
+                bad = bad_numbers(action)
+            elif k == "free":
+                bad = [FREE_TEXT.get((command, action.dest), UNCLASSIFIED)]
+            else:
+                bad = BAD[k]
+            for value in bad:
+                yield pytest.param(command, action.dest, value, id=f"{command or 'yielding'}-{action.dest}={value}")
+
+
+GENERATED = list(generated_cases())
+
+
+@pytest.mark.parametrize(("command", "dest", "value"), GENERATED)
+def test_every_option_refuses_a_bad_value_in_one_line(files, capsys, command, dest, value):
+    assert value != UNCLASSIFIED, (
+        f"yielding {command} {dest}: give it a type, choices or a metavar (FILE.parquet, STATE.npz, CONFIG.yaml, "
+        "DIR, JSON, NAME, OUT...), or a bad value in FREE_TEXT"
+    )
+    parser = subcommands()[command]
+    action = next(a for a in options(parser) if a.dest == dest)
+    values = value.split(" ") if action.nargs in ("*", "+") else [value]
+    argv = [a.replace("@", f"{files}/") for a in command_line(command, parser, action, values)]
+    if (command, dest, value) in ALLOWED:
+        parser.parse_args(argv[1:] if command else argv)  # taken, for the reason ALLOWED gives
+        return
+    assert main(argv) == 2, argv
+    line = one_line(capsys)
+    names = [*action.option_strings, action.dest, action.metavar or "", value.replace("@", f"{files}/")]
+    names += [f"'{value.split()[-1].split('=')[0]}'"] if "=" in value else []  # key=value: the last key, quoted
+    assert any(n and n in line for n in names) or repr(value) in line, (argv, line)
+
+
+def test_the_generated_test_covers_every_subcommand():
+    covered = {c for c, _, _ in (p.values for p in GENERATED)}
+    assert covered >= set(subcommands()) - {"calibrate-kernels", "config-reference"}  # their one option is an OUT

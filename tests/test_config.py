@@ -137,7 +137,8 @@ def test_cli_refuses_bad_point_arguments(tmp_path, capsys):
     assert main(["simulate", "ising", "gdot=0.1", "--out", out]) == 2
     assert "ising" in capsys.readouterr().err
     for bad in ("T=nan", "gdot=inf"):
-        assert main(["simulate", "pt", "gdot=0.1", bad, "--out", out]) == 2
+        point = [bad] if bad.startswith("gdot") else ["gdot=0.1", bad]  # a key given twice is refused as such
+        assert main(["simulate", "pt", *point, "--out", out]) == 2
         assert f"{bad.replace('=', ' = ')}: must be a finite number" in capsys.readouterr().err
     assert not (tmp_path / "p.parquet").exists()
 

@@ -138,8 +138,9 @@ def test_another_machine_s_speed_is_the_ratio_of_its_kernels_times(tmp_path, mon
     row = recs.iloc[0].to_dict() | {"observable": "sigma", "sigma": 0.5, "steps": 1}
     write_parquet(pd.DataFrame([row]), tmp_path / "run" / "points" / "s" / "p.parquet")
     estimate = ["estimate", str(tmp_path / "c.yaml"), "--results", str(tmp_path / "run"), "--cores", "1"]
+    (tmp_path / "none").mkdir()
     assert main(["estimate", str(tmp_path / "c.yaml"), "--results", str(tmp_path / "none")]) == 0
-    assert "1 of them without a record of their scene" in capsys.readouterr().out  # the bound, said so
+    assert capsys.readouterr().out.startswith("no records: upper bounds")  # the bound, said so first
     assert main(estimate) == 0
     out = capsys.readouterr().out
     assert "speed 1: no calibration" in out and "without a record" not in out

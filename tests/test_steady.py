@@ -122,6 +122,34 @@ def test_a_run_covers_its_models_slowest_scale_and_drops_its_burn_in():
     assert res.t_transient >= 200.0 and abs(res.mean - 1.0) < 4 * res.stderr
 
 
+def test_the_time_left_counts_every_condition_of_the_stop(monkeypatch, caplog):
+    """A run whose error target is met long before its kept part spans ``min_time`` (as an EPM
+    at L = 512, T = 0, whose error falls fast): its progress line must not say 0 s left while it
+    waits, and says what it waits for. The clock ticks one wall second a reading."""
+    import itertools
+    import re
+    import types
+
+    from yielding import steady
+
+    quick = run_to_steady_state(AR1(3), accuracy(rel_err=0.02, t_max=1e7, min_eff=50))
+    slow = AR1(3)
+    slow.min_time = 20 * quick.t_sim
+    clock = itertools.count(0.0, 1.0)
+    monkeypatch.setattr(steady, "time", types.SimpleNamespace(monotonic=lambda: next(clock)))
+    with caplog.at_level("INFO", logger="yielding.steady"):
+        res = run_to_steady_state(slow, accuracy(rel_err=0.02, t_max=1e7, min_eff=50), report_every=0.0)
+    assert res.stop_reason == "rel_err"
+    waiting = [r.getMessage() for r in caplog.records if "s left" in r.getMessage()]
+    early = [m for m in waiting if float(re.match(r"t=(\S+)", m).group(1)) < slow.min_time]
+    late = [m for m in early if float(re.match(r"t=(\S+)", m).group(1)) > 2 * quick.t_sim]  # the error is met
+    assert late, waiting
+    for message in early:
+        assert not re.search(r"about 0 s left", message), message
+    for message in late:
+        assert "(waiting for min_time, then the confirmation)" in message, message
+
+
 def test_stops_at_the_time_cap():
     res = run_to_steady_state(AR1(0), accuracy(rel_err=1e-6, t_max=5000.0, min_eff=50))
     assert res.stop_reason == "t_max"

@@ -45,7 +45,7 @@ def test_constants_carry_the_papers_values_where_given():
 
 def test_markdown_shows_every_scene_with_its_verdicts():
     text = summary_markdown(summary_table(FITS, THEORY))
-    row = next(line for line in text.splitlines() if line.startswith("| near"))
+    row = next(line for line in text.split("## Exponents")[1].splitlines() if line.startswith("| near"))
     assert "1.45 ± 0.05" in row and "yes (z = -1.0)" in row and "no (z = -5.0)" in row and "0.7142, 1.5" in row
     assert "0.7 ± 0.01 (window ± 0.05)" in row and "no (d2 = 25.3); with the window: yes (d2 = 1.21)" in row
     assert any(line.startswith("| bare") for line in text.splitlines())
@@ -61,7 +61,8 @@ def test_markdown_of_a_run_whose_scenes_have_no_paper_values(tmp_path):
     # as `yielding summary` writes it
     table = pd.concat(tables.values(), keys=tables.keys(), names=["table"]).reset_index(level=0)
     write_parquet(table, tmp_path / "summary.parquet")
-    row = next(line for line in results_page(tmp_path).splitlines() if line.startswith("| bare"))
+    page = results_page(tmp_path).split("### Exponents")[1]
+    row = next(line for line in page.splitlines() if line.startswith("| bare"))
     assert "| -, -" in row
 
 
@@ -73,3 +74,16 @@ def test_the_t0_pull_of_a_scene_with_disorder_samples_counts_their_spread():
     near = e.set_index("scene").loc["near"]
     assert near["beta_spread"] == pytest.approx(np.sqrt(0.005))
     assert near["beta_T0_z"] == pytest.approx(-0.05 / np.hypot(0.05, np.sqrt(0.005)))
+
+
+def test_the_joint_bound_has_the_probability_of_the_one_dimensional_one():
+    """D2_MAX bounds the region of a 2-dimensional normal law that holds what Z_MAX standard errors
+    hold in one dimension (95.45 % at 2): the chi2 (2 dof) quantile at that probability, 6.18."""
+    from scipy import stats
+
+    from yielding.analysis.summary import D2_MAX, Z_MAX
+
+    probability = stats.norm.cdf(Z_MAX) - stats.norm.cdf(-Z_MAX)
+    assert D2_MAX == pytest.approx(stats.chi2.ppf(probability, 2), rel=1e-12)
+    assert stats.chi2.cdf(D2_MAX, 2) == pytest.approx(stats.chi2.cdf(Z_MAX**2, 1), rel=1e-12)
+    assert round(D2_MAX, 2) == 6.18

@@ -13,8 +13,10 @@ import gc
 import hashlib
 import json
 import logging
+import math
 import re
 import sys
+import zipfile
 from pathlib import Path
 
 import jsonschema
@@ -22,12 +24,65 @@ import pyarrow
 
 from . import __version__, sources
 from . import config as cfg
+from .checkpoint import KEY as CHECKPOINT_KEY
 from .checkpoint import Checkpoint, point_key
-from .errors import NonFiniteState, Refused
+from .errors import BadState, NonFiniteState, Refused
 from .io import load_state, provenance, read_parquets, save_state, write_bytes, write_parquet, write_record
 from .models import MODELS
 
 log = logging.getLogger("yielding")
+LOG_LEVELS = ("DEBUG", "INFO", "WARNING", "ERROR", "CRITICAL")
+
+
+class _Parser(argparse.ArgumentParser):
+    """A parser whose every error is one line on stderr, ``yielding CMD: what is wrong``, and exit
+    status 2 (argparse's own prints the usage first); subcommands' parsers are of this class too."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: {' '.join(message.split())}\n")
+
+
+def _integer(minimum: int):
+    """An argparse type: an integer, at least ``minimum``."""
+
+    def parse(text: str) -> int:
+        if not re.fullmatch(r"[-+]?\d+", text.strip()) or int(text) < minimum:
+            raise argparse.ArgumentTypeError(f"{text!r}: must be an integer >= {minimum}")
+        return int(text)
+
+    parse.minimum = minimum  # what tests/test_bad_input.py reads to derive the bad values
+    return parse
+
+
+def _positive(text: str) -> float:
+    """An argparse type: a finite number > 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text!r}: must be a finite number > 0")
+    return value
+
+
+def _positives(text: str) -> str:
+    """An argparse type: comma-separated finite numbers > 0 (the text, as given)."""
+    try:
+        [_positive(part) for part in text.split(",")]
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(f"{text!r}: must be comma-separated finite numbers > 0") from None
+    return text
+
+
+def _json_object(text: str) -> dict:
+    """An argparse type: a JSON object."""
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise argparse.ArgumentTypeError(f"{text[:60]!r} is not JSON: {err}") from None
+    if not isinstance(value, dict):
+        raise argparse.ArgumentTypeError(f"{text[:60]!r}: must be a JSON object {{...}}")
+    return value
 
 
 def _point_schema(model: str, extra: dict) -> dict:
@@ -39,6 +94,7 @@ def _point_schema(model: str, extra: dict) -> dict:
         "T": {**scene["temperatures"]["items"], "default": 0.0, "description": "temperature"},
         drive: {**defs["grid"]["oneOf"][0]["items"], "description": scene[drive]["description"]},
         "seed": {**scene["seed"], "default": 0},
+        **({"threads": scene["threads"]} if MODELS[model].USES_FFT else {}),
         **defs[f"{model}_params"]["properties"],
         **extra,
     }
@@ -63,6 +119,8 @@ def parse_assignments(model: str, assignments: list[str], extra: dict) -> dict:
         key, sep, text = item.partition("=")
         if not sep:
             raise cfg.ConfigError(f"argument {item!r} is not key=value")
+        if key in values:
+            raise cfg.ConfigError(f"key {key!r} given twice ({key}={values[key]!r}, then {item}): give it once")
         values[key] = _parse_value(text)
     cfg.check_finite(values)
     schema = _point_schema(model, extra)
@@ -121,13 +179,23 @@ def cmd_simulate(args) -> None:
 
     values, params, rest, accuracy = parse_point(args.model, args.assignments)
     drive = MODELS[args.model].DRIVE
-    state = load_state(args.state_in) if args.state_in else None
+    state = _read_state(args.state_in, "--state-in") if args.state_in else None
+    threads = rest.pop("threads", 1)
+    if threads == 1:
+        values.pop("threads", None)  # a one-thread point's checkpoint key stays as it was before threads
+    else:
+        from .eshelby import set_threads
+
+        set_threads(threads)
     wisdom = ""
     if args.fftw_wisdom:
         from .eshelby import import_wisdom
 
         data = Path(args.fftw_wisdom).read_bytes()
-        import_wisdom(data, args.fftw_wisdom)
+        try:
+            import_wisdom(data, args.fftw_wisdom)
+        except ValueError as err:
+            raise cfg.ConfigError(f"--fftw-wisdom {err}") from None
         wisdom = hashlib.sha256(data).hexdigest()
     checkpoint = None
     if args.checkpoint:
@@ -135,10 +203,18 @@ def cmd_simulate(args) -> None:
         start = hashlib.sha256(Path(args.state_in).read_bytes()).hexdigest() if args.state_in else ""
         key = point_key(model=args.model, values=values, start=start, code=sources.digest(), wisdom=wisdom)
         checkpoint = Checkpoint(args.checkpoint, key, args.checkpoint_every)
-    row, final = simulate_point(args.model, params, rest["T"], rest[drive], rest["seed"], accuracy, state, checkpoint)
+        if Path(args.checkpoint).is_file() and CHECKPOINT_KEY not in _read_state(args.checkpoint, "--checkpoint"):
+            raise cfg.ConfigError(f"--checkpoint {args.checkpoint}: not a checkpoint (no point key); not overwritten")
+    try:
+        row, final = simulate_point(
+            args.model, params, rest["T"], rest[drive], rest["seed"], accuracy, state, checkpoint
+        )
+    except BadState as err:
+        raise cfg.ConfigError(f"--state-in {args.state_in}: {err}") from None
     row["scene"] = args.scene
     row["initial_state"] = args.state_in or ""
     row["fftw_wisdom"] = wisdom[:16]  # digest of the FFT plans' wisdom, if the point's plans came from one
+    row["threads"] = threads  # FFTW threads of the point's plans
     if args.state_out:
         save_state(final, args.state_out)
     write_record(row, args.out)
@@ -151,8 +227,6 @@ def cmd_calibrate_errors(args) -> None:
 
     from .calibration import calibrate
 
-    if args.replicas < 3:
-        raise cfg.ConfigError(f"--replicas {args.replicas}: at least 3 needed")
     _, params, rest, accuracy = parse_point(args.model, args.assignments)
     drive = MODELS[args.model].DRIVE
     seeds = range(args.first_seed, args.first_seed + args.replicas)
@@ -213,7 +287,7 @@ def cmd_fit_collapse(args) -> None:
 
     from .analysis.collapse_fit import fit_collapse, held_at, select
 
-    settings = json.loads(args.settings)
+    settings = args.settings
     selection = {k: settings[k] for k in COLLAPSE_SELECTION if k in settings}
     search = {arg: settings[k] for k, arg in COLLAPSE_SEARCH.items() if k in settings}
     theory = (args.theory_psi, args.theory_inv_alpha) if args.theory_psi else None
@@ -258,7 +332,7 @@ def cmd_summary(args) -> None:
     from .analysis.summary import summary_markdown, summary_table
 
     fits = read_parquets(args.fits) if args.fits else pd.DataFrame({"scene": [], "fit": []})
-    tables = summary_table(fits, json.loads(args.theory))
+    tables = summary_table(fits, args.theory, args.figures)
     write_parquet(pd.concat(tables.values(), keys=tables.keys(), names=["table"]).reset_index(level=0), args.out)
     write_bytes(summary_markdown(tables).encode(), args.markdown)
 
@@ -266,30 +340,64 @@ def cmd_summary(args) -> None:
 def cmd_figure(args) -> None:
     from .figures import FIGURES
 
-    spec = json.loads(args.spec)
+    spec = args.spec
+    if spec.get("kind") not in FIGURES:
+        raise cfg.ConfigError(f"--spec: kind = {spec.get('kind')!r}; one of {sorted(FIGURES)}")
     FIGURES[spec["kind"]](args.name, spec, args.inputs, args.out)
+
+
+def cmd_exponents(args) -> None:
+    import pandas as pd
+
+    from .figures.exponents import forest
+
+    summary = pd.read_parquet(args.summary)
+    forest(summary[summary["table"] == "exponents"].dropna(axis=1, how="all"), args.out)
 
 
 def cmd_fftw_wisdom(args) -> None:
     from .eshelby import export_wisdom
 
-    write_bytes(export_wisdom(args.L), args.out)
+    if args.threads < 1:
+        raise cfg.ConfigError(f"--threads {args.threads}: must be an integer >= 1")
+    write_bytes(export_wisdom(args.L, args.threads), args.out)
 
 
 def cmd_show(args) -> None:
     table = read_parquets(args.files)
     if args.columns:
-        table = table[args.columns.split(",")]
+        columns = args.columns.split(",")
+        if missing := [c for c in columns if c not in table]:
+            raise cfg.ConfigError(f"--columns: no column {', '.join(map(repr, missing))}; columns: {list(table)}")
+        table = table[columns]
     print(table.to_markdown(index=False, floatfmt=args.floatfmt))
 
 
 def cmd_report(args) -> None:
-    from .report import results_page
+    from .report import IMAGES, gallery_images, read_summary, readme_with_verdicts, results_page
 
-    summary = Path(args.results) / "summary.parquet"
-    if not summary.exists():
-        raise cfg.ConfigError(f"{summary} does not exist: run the workflow first (make reproduce)")
-    write_bytes(results_page(Path(args.results)).encode(), args.out)
+    results = Path(args.results)
+    from . import layout
+
+    if not Path(layout.summary(results, "parquet")).exists():
+        raise cfg.ConfigError(f"{layout.summary(results, 'parquet')} does not exist: run the workflow first")
+    if args.readme:
+        readme = Path(args.readme)
+        write_bytes(readme_with_verdicts(readme.read_text(), read_summary(results)).encode(), readme)
+    if args.out:
+        out = Path(args.out)
+        write_bytes(results_page(results, images=IMAGES).encode(), out)
+        for image in gallery_images(results, read_summary(results)):
+            write_bytes(image.read_bytes(), out.parent / IMAGES / image.name)
+
+
+def cmd_measurements(args) -> None:
+    from .measurements import write_page
+
+    for option, folder in (("--reference", args.reference), ("--results", args.results)):
+        if folder is not None and not Path(folder).is_dir():
+            raise cfg.ConfigError(f"{option} {folder}: no such folder")
+    write_page(args.out, args.reference, args.results)
 
 
 def cmd_config_reference(args) -> None:
@@ -304,6 +412,8 @@ def cmd_estimate(args) -> None:
     from .cost import calibration_path, job_overhead, load_records, makespan, predict, speeds
 
     config = _read_config(args.config)
+    if not Path(args.results).is_dir():
+        raise cfg.ConfigError(f"--results {args.results}: no such folder (a run's results, with its points/)")
     records = load_records(Path(args.results) / "points")
     if args.study:
         from .study import estimate_inputs
@@ -328,18 +438,26 @@ def cmd_estimate(args) -> None:
     pred = predict(config, records, speed=speed)
     factor = pred["scene"].map(speed) if isinstance(speed, dict) else speed
     pred["job_s"] = pred["seconds"] + overhead * factor
+    pred["core_s"] = pred["job_s"] * pred["threads"]  # a job of a scene's `threads` holds that many cores
     table = pred.groupby("scene", sort=False).agg(
         points=("job_s", "size"), from_records=("basis", lambda b: int((b != "bound").sum())),
-        core_hours=("job_s", lambda s: s.sum() / 3600), longest_s=("job_s", "max"))  # fmt: skip
+        core_hours=("core_s", lambda s: s.sum() / 3600), longest_s=("job_s", "max"))  # fmt: skip
+    bound = int((pred["basis"] == "bound").sum())
+    if bound:  # said first: these are not measurements
+        which = "no records: upper bounds" if bound == len(pred) else f"{bound} of {len(pred)} points upper bounds"
+        print(
+            f"{which}: {bound} of them without a record of their scene in {Path(args.results) / 'points'}, each "
+            "counts its model's upper bound (t_max reached), far above a real run; --results RUN reads a run's "
+            "records\n"
+        )
     print(table.to_markdown(floatfmt=".3g"))
-    wall = makespan(pred["job_s"], args.cores) / 60
-    print(f"\n{len(pred)} points: {pred['job_s'].sum() / 3600:.3g} core-hours, {overhead:.2g} s of start-up a job "
-          f"included (measured in {args.results}); {how}")  # fmt: skip
-    if bound := int((pred["basis"] == "bound").sum()):
-        print(f"{bound} of them without a record of their scene in {Path(args.results) / 'points'}: each counts "
-              "its model's upper bound (t_max reached), far above a real run; --results RUN reads a run's "
-              "records")  # fmt: skip
-    print(f"wall time on {args.cores} cores about {wall:.3g} min")
+    wall = makespan(pred["job_s"], args.cores, pred["threads"]) / 60
+    at_most = "at most " if bound else ""
+    print(
+        f"\n{len(pred)} points: {at_most}{pred['core_s'].sum() / 3600:.3g} core-hours, {overhead:.2g} s of start-up a "
+        f"job included (measured in {args.results}); {how}"
+    )
+    print(f"wall time on {args.cores} cores {at_most or 'about '}{wall:.3g} min")
 
 
 def cmd_calibrate_kernels(args) -> None:
@@ -363,8 +481,24 @@ def _read_config(path) -> dict:
     except OSError as err:
         raise cfg.ConfigError(f"{path} cannot be read: {err.strerror}") from None
     except yaml.YAMLError as err:
-        raise cfg.ConfigError(f"{path} is not valid YAML: {err}") from None
+        raise cfg.ConfigError(f"{path} is not valid YAML: {' '.join(str(err).split())}") from None
+    except UnicodeDecodeError:
+        raise cfg.ConfigError(f"{path} is not a text file: a config is YAML") from None
+    if config is None:
+        raise cfg.ConfigError(f"{path} is empty: a config is a YAML mapping (scenes:, figures:)")
+    if not isinstance(config, dict):
+        raise cfg.ConfigError(f"{path}: the top level is {type(config).__name__}, not a mapping (scenes:, figures:)")
     return cfg.validate(config)
+
+
+def _read_state(path, option: str) -> dict:
+    """The arrays of the ``.npz`` file ``path`` (:class:`ConfigError` naming ``option`` and the file)."""
+    if Path(path).is_file() and not zipfile.is_zipfile(path):
+        raise cfg.ConfigError(f"{option} {path}: not a state file (an .npz, as --state-out writes)")
+    try:
+        return load_state(path)
+    except (ValueError, EOFError, zipfile.BadZipFile) as err:
+        raise cfg.ConfigError(f"{option} {path}: not a state file (an .npz, as --state-out writes): {err}") from None
 
 
 def cmd_check_config(args) -> None:
@@ -390,7 +524,10 @@ def cmd_study(args) -> None:
     from . import study
     from .figures.accuracy import accuracy
 
-    spec = json.loads(args.spec)
+    spec = args.spec
+    for key in ("variants", "theory"):
+        if key not in spec:
+            raise cfg.ConfigError(f"--spec: the key {key!r} is missing (keys: variants, theory, exact_sigma_c)")
     paper = _read_config(args.paper) if args.paper else None
     rows, paper_s = [], {}
     for v in spec["variants"]:
@@ -410,6 +547,47 @@ def cmd_study(args) -> None:
         accuracy(base, {"scenes": [base]}, [str(out)], str(out.with_name(f"{base}.pdf")))
 
 
+def cmd_sizes(args) -> None:
+    import pandas as pd
+
+    from .analysis.finite_size import extrapolations
+    from .analysis.summary import exponents
+    from .figures.sizes import sizes_figure
+
+    rows = []
+    for m in args.spec["members"]:
+        fits = pd.concat([pd.read_parquet(m[k]).assign(scene=m["scene"]) for k in ("t0", "collapse") if k in m])
+        row = exponents(fits, {m["scene"]: m["theory"]})
+        rows.append(row.assign(family=m["family"], L=int(m["L"])))
+    sizes = pd.concat(rows, ignore_index=True)
+    table = extrapolations(sizes, float(args.spec.get("omega", 1.0)))
+    out = Path(args.out)
+    write_parquet(table, out.with_name("extrapolation.parquet"))
+    shown = ["family", "L", "sigma_c_T0", "sigma_c_T0_err", "beta_T0", "beta_T0_err", "psi", "psi_err"]
+    shown += ["inv_alpha", "inv_alpha_err", "T0_ok", "collapse_ok", "free_fit_ok"]
+    text = ["# The finite-size study", "", "At each L, with the verdict's criteria:", ""]
+    text += [sizes[[c for c in shown if c in sizes]].to_markdown(index=False, floatfmt=".4g"), ""]
+    text += ["Extrapolated, x(L) = x_inf + c L^-omega (z_drop: the fit without the smallest L against it;"]
+    text += ["z_theory: x_inf against the theory, or the paper for sigma_c):", ""]
+    text += [table.to_markdown(index=False, floatfmt=".4g"), ""]
+    write_bytes("\n".join(text).encode(), out.with_name("sizes.md"))
+    sizes_figure(sizes, table, out.with_suffix(".pdf"))
+
+
+def _user_doc() -> str:
+    """The module's docstring up to its notes for developers (the paragraph that starts "The commands")."""
+    return __doc__.split("\n\nThe commands that handle tables", 1)[0] + "\n"
+
+
+def _float_format(text: str) -> str:
+    """An argparse type: a format of a number (``.4g``, ``.3f``)."""
+    try:
+        format(1.5, text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: not a number format (.4g, .3f, e)") from None
+    return text
+
+
 class _WithModelParameters(argparse.RawDescriptionHelpFormatter):
     """A subcommand's help with every model's parameters after it, built only when help is
     asked for (it imports every model; a job imports only its own)."""
@@ -419,10 +597,10 @@ class _WithModelParameters(argparse.RawDescriptionHelpFormatter):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="yielding", description=__doc__, formatter_class=argparse.RawTextHelpFormatter
+    parser = _Parser(prog="yielding", description=_user_doc(), formatter_class=argparse.RawTextHelpFormatter)
+    parser.add_argument(
+        "--log-level", default="INFO", type=str.upper, choices=LOG_LEVELS, help="logging level (stderr)"
     )
-    parser.add_argument("--log-level", default="INFO", help="logging level (stderr)")
     parser.add_argument(
         "--version", action="version", version=f"yielding {__version__} (sources {sources.digest()[:16]})"
     )
@@ -436,26 +614,31 @@ def build_parser() -> argparse.ArgumentParser:
 def _point_commands(sub) -> None:
     """The commands that run a model: simulate, calibrate-errors, fftw-wisdom, trajectory."""
     p = sub.add_parser("simulate", help="run one point to its steady state", formatter_class=_WithModelParameters)
-    p.add_argument("model", help=f"one of {sorted(MODELS)}")
+    p.add_argument("model", metavar="MODEL", help=f"one of {sorted(MODELS)}")
     p.add_argument("assignments", nargs="*", metavar="key=value")
-    p.add_argument("--out", required=True, help="Parquet file of the result (written atomically)")
-    p.add_argument("--scene", default="", help="scene name recorded with the result")
-    p.add_argument("--state-in", default="", help="start from this state (.npz) instead of the model's own start")
-    p.add_argument("--state-out", default="", help="write the final physical state here (.npz)")
+    p.add_argument("--out", required=True, metavar="OUT.parquet", help="the result (written atomically)")
+    p.add_argument("--scene", default="", metavar="NAME", help="scene name recorded with the result")
+    p.add_argument(
+        "--state-in", default="", metavar="STATE.npz", help="start from this state instead of the model's own start"
+    )
+    p.add_argument("--state-out", default="", metavar="OUT.npz", help="write the final physical state here")
     p.add_argument(
         "--checkpoint",
         default="",
-        help="resume from this checkpoint (.npz) if it holds this point; write it while running",
+        metavar="CHECKPOINT.npz",
+        help="resume from this checkpoint if it holds this point; write it while running",
     )
     p.add_argument(
         "--checkpoint-every",
-        type=float,
+        type=_positive,
         default=300.0,
+        metavar="SECONDS",
         help="wall seconds between checkpoints (default 300, as the config)",
     )
     p.add_argument(
         "--fftw-wisdom",
         default="",
+        metavar="WISDOM",
         help="plan the FFTs from this wisdom only (`yielding fftw-wisdom`): the same plans and results in every run",
     )
     p.set_defaults(func=cmd_simulate)
@@ -468,37 +651,40 @@ def _point_commands(sub) -> None:
         "the replicas' chi2/dof. Point arguments as for simulate.",
         formatter_class=_WithModelParameters,
     )
-    p.add_argument("model")
+    p.add_argument("model", metavar="MODEL")
     p.add_argument("assignments", nargs="*", metavar="key=value")
-    p.add_argument("--replicas", type=int, default=16)
-    p.add_argument("--first-seed", type=int, default=1)
-    p.add_argument("--jobs", type=int, default=1, help="processes at once")
-    p.add_argument("--out", required=True, help="Parquet of the summary (one row)")
-    p.add_argument("--replicas-out", default="", help="Parquet of the replicas' results (optional)")
+    p.add_argument("--replicas", type=_integer(3), default=16, help="replicas (at least 3)")
+    p.add_argument("--first-seed", type=_integer(0), default=1)
+    p.add_argument("--jobs", type=_integer(1), default=1, help="processes at once")
+    p.add_argument("--out", required=True, metavar="OUT.parquet", help="the summary (one row)")
+    p.add_argument("--replicas-out", default="", metavar="OUT.parquet", help="the replicas' results (optional)")
     p.set_defaults(func=cmd_calibrate_errors)
 
     p = sub.add_parser("fftw-wisdom", help="measure the FFT plans of lattices of size L and write their FFTW wisdom")
-    p.add_argument("L", type=int, nargs="+", help="lattice sizes")
-    p.add_argument("--out", required=True, help="wisdom file (written atomically)")
+    p.add_argument("L", type=_integer(2), nargs="+", help="lattice sizes")
+    p.add_argument(
+        "--threads", type=_integer(1), default=1, help="FFTW threads of the plans (wisdom plans this count only)"
+    )
+    p.add_argument("--out", required=True, metavar="OUT.wisdom", help="wisdom file (written atomically)")
     p.set_defaults(func=cmd_fftw_wisdom)
 
     p = sub.add_parser("trajectory", help="record x(t), w(t) of the pt model", formatter_class=_WithModelParameters)
-    p.add_argument("model")
+    p.add_argument("model", metavar="MODEL")
     p.add_argument("assignments", nargs="*", metavar="key=value")
-    p.add_argument("--out", required=True)
-    p.add_argument("--scene", default="")
+    p.add_argument("--out", required=True, metavar="OUT.parquet")
+    p.add_argument("--scene", default="", metavar="NAME")
     p.set_defaults(func=cmd_trajectory)
 
 
 def _fit_commands(sub) -> None:
     """The commands that turn points into flow curves, fits and the summary."""
     p = sub.add_parser("aggregate", help="collect points into a flow-curve table")
-    p.add_argument("inputs", nargs="+")
-    p.add_argument("--out", required=True)
+    p.add_argument("inputs", nargs="+", metavar="POINT.parquet")
+    p.add_argument("--out", required=True, metavar="OUT.parquet")
     p.set_defaults(func=cmd_aggregate)
 
     p = sub.add_parser("fit-t0", help="fit gdot = A (sigma - sigma_c)^beta to the T = 0 flow curve")
-    p.add_argument("flowcurve")
+    p.add_argument("flowcurve", metavar="FLOW.parquet")
     p.add_argument("--gdot-min", type=float, default=0.0)
     p.add_argument("--gdot-max", type=float, default=float("inf"))
     p.add_argument("--sigma-min", type=float, default=-float("inf"))
@@ -509,19 +695,25 @@ def _fit_commands(sub) -> None:
         help="auto (flat, sigma_c and no beta, when sigma does not rise with gdot; else the power law), "
         "flat (the low-rate plateau) or power_law",
     )
-    p.add_argument("--scene", default="")
-    p.add_argument("--out", required=True)
+    p.add_argument("--scene", default="", metavar="NAME")
+    p.add_argument("--out", required=True, metavar="OUT.parquet")
     p.set_defaults(func=cmd_fit_t0)
 
     p = sub.add_parser("fit-collapse", help="fit psi, 1/alpha and sigma_c to the T > 0 flow curves (collapse measure)")
-    p.add_argument("flowcurve")
-    p.add_argument("--settings", default="{}", help="a collapse_quality figure's config entry, as JSON")
-    p.add_argument("--theory-psi", type=float, default=None, help="theory's psi, to report the measure there")
-    p.add_argument("--theory-inv-alpha", type=float, default=None)
-    p.add_argument("--sigma-c-from", default="", help="a T = 0 fit (Parquet) whose sigma_c the fit holds fixed")
-    p.add_argument("--scene", default="")
-    p.add_argument("--out", required=True, help="Parquet of the fit (one row)")
-    p.add_argument("--landscape", required=True, help="Parquet of the measure on the grid and the bootstrap replicas")
+    p.add_argument("flowcurve", metavar="FLOW.parquet")
+    p.add_argument(
+        "--settings", default="{}", type=_json_object, metavar="JSON", help="a collapse_quality figure's config entry"
+    )
+    p.add_argument("--theory-psi", type=_positive, default=None, help="theory's psi, to report the measure there")
+    p.add_argument("--theory-inv-alpha", type=_positive, default=None)
+    p.add_argument(
+        "--sigma-c-from", default="", metavar="T0.parquet", help="a T = 0 fit whose sigma_c the fit holds fixed"
+    )
+    p.add_argument("--scene", default="", metavar="NAME")
+    p.add_argument("--out", required=True, metavar="OUT.parquet", help="the fit (one row)")
+    p.add_argument(
+        "--landscape", required=True, metavar="OUT.parquet", help="the measure on the grid and the bootstrap replicas"
+    )
     p.set_defaults(func=cmd_fit_collapse)
 
     for name, func, what in (
@@ -533,21 +725,26 @@ def _fit_commands(sub) -> None:
         ),
     ):
         p = sub.add_parser(name, help=what)
-        p.add_argument("flowcurve")
-        p.add_argument("fit_t0", help="the scene's T = 0 fit (Parquet)")
-        p.add_argument("--psi", type=float, required=True)
-        p.add_argument("--inv-alpha", type=float, required=True)
+        p.add_argument("flowcurve", metavar="FLOW.parquet")
+        p.add_argument("fit_t0", metavar="T0.parquet", help="the scene's T = 0 fit")
+        p.add_argument("--psi", type=_positive, required=True)
+        p.add_argument("--inv-alpha", type=_positive, required=True)
         if func is cmd_fit_johnson_samwer:
-            p.add_argument("--gdot", required=True, help="comma-separated strain rates at which sigma(T) is read off")
-        p.add_argument("--scene", default="")
-        p.add_argument("--out", required=True)
+            p.add_argument(
+                "--gdot", required=True, type=_positives, help="comma-separated strain rates at which sigma(T) is read"
+            )
+        p.add_argument("--scene", default="", metavar="NAME")
+        p.add_argument("--out", required=True, metavar="OUT.parquet")
         p.set_defaults(func=func)
 
     p = sub.add_parser("summary", help="every scene's fitted exponents against the theory, as Parquet and Markdown")
-    p.add_argument("fits", nargs="*", help="fit tables (T0, collapse, master_curve, johnson_samwer)")
-    p.add_argument("--theory", required=True, help="JSON {scene: its config's theory entry}")
-    p.add_argument("--out", required=True, help="Parquet of the tables")
-    p.add_argument("--markdown", required=True, help="Markdown of the tables")
+    p.add_argument("fits", nargs="*", metavar="FIT.parquet", help="fit tables (T0, collapse, master_curve, ...)")
+    p.add_argument("--theory", required=True, type=_json_object, help="JSON {scene: its config's theory entry}")
+    p.add_argument(
+        "--figures", default="{}", type=_json_object, help="JSON {figure: {scenes, claim, cause}}: the figures to judge"
+    )
+    p.add_argument("--out", required=True, metavar="OUT.parquet", help="the tables")
+    p.add_argument("--markdown", required=True, metavar="OUT.md", help="the tables in Markdown")
     p.set_defaults(func=cmd_summary)
 
 
@@ -561,74 +758,138 @@ def _output_commands(sub) -> None:
         "measured in that run; a scene without records gets its model's bound, a disorder sample its "
         "scene's records.",
     )
-    p.add_argument("config")
-    p.add_argument("--results", default="results", help="a run's results folder (its points and benchmarks)")
-    p.add_argument("--cores", type=int, default=2, help="cores the wall time is given for")
+    p.add_argument("config", metavar="CONFIG.yaml")
+    p.add_argument("--results", default="results", metavar="DIR", help="a run's results folder (its points, ...)")
+    p.add_argument("--cores", type=_integer(1), default=2, help="cores the wall time is given for")
     p.add_argument("--study", action="store_true",
                    help="the config's accuracy study instead (its variants' new points, from their scenes' "
                    "records)")  # fmt: skip
-    p.add_argument("--speed", type=float, default=None,
+    p.add_argument("--speed", type=_positive, default=None,
                    help="seconds here per second where the records ran (default: from both machines' "
                    "calibrate-kernels, or 1 on the same machine)")  # fmt: skip
     p.set_defaults(func=cmd_estimate)
     p = sub.add_parser("calibrate-kernels", help="time a fixed workload of each kernel on this machine (about 30 s)")
-    p.add_argument("--out", default="", help="JSON file (default: the cache, ~/.cache/yielding/kernels/HOST.json)")
+    p.add_argument(
+        "--out", default="", metavar="OUT.json", help="default: the cache, ~/.cache/yielding/kernels/HOST.json"
+    )
     p.set_defaults(func=cmd_calibrate_kernels)
 
     p = sub.add_parser("figure", help="draw one figure (PDF, PNG and the Parquet of its numbers)")
-    p.add_argument("name", help="figNN_LABEL")
-    p.add_argument("inputs", nargs="+")
-    p.add_argument("--spec", required=True, help="the figure's config entry, as JSON")
-    p.add_argument("--out", required=True, help="the PDF; the PNG and Parquet go beside it")
+    p.add_argument("name", metavar="NAME", help="figNN_LABEL")
+    p.add_argument("inputs", nargs="+", metavar="INPUT.parquet")
+    p.add_argument("--spec", required=True, type=_json_object, metavar="JSON", help="the figure's config entry")
+    p.add_argument("--out", required=True, metavar="OUT.pdf", help="the PDF; the PNG and Parquet go beside it")
     p.set_defaults(func=cmd_figure)
 
+    p = sub.add_parser("exponents", help="the forest plot of a summary's exponents against the theory's")
+    p.add_argument("summary", metavar="SUMMARY.parquet", help="summary.parquet of a run")
+    p.add_argument(
+        "--out", required=True, metavar="OUT.pdf", help="the PDF; its PNG and the Parquet of its numbers go beside it"
+    )
+    p.set_defaults(func=cmd_exponents)
+
     p = sub.add_parser("show", help="print Parquet results as a Markdown table")
-    p.add_argument("files", nargs="+")
+    p.add_argument("files", nargs="+", metavar="FILE.parquet")
     p.add_argument("--columns", default="", help="comma-separated columns to show")
-    p.add_argument("--floatfmt", default=".4g")
+    p.add_argument("--floatfmt", default=".4g", type=_float_format, help="format of the numbers (default .4g)")
     p.set_defaults(func=cmd_show)
 
     p = sub.add_parser("report", help="the docs' results page, made from a run's results folder")
-    p.add_argument("results", help="the run's results folder (with summary.parquet)")
-    p.add_argument("--out", required=True, help="Markdown file (written atomically)")
+    p.add_argument("results", metavar="DIR", help="the run's results folder (with summary.parquet)")
+    p.add_argument("--out", metavar="OUT.md", help="Markdown file (written atomically), its images beside it")
+    p.add_argument("--readme", metavar="README.md", help="rewrite this file's verdict table from the run's summary")
     p.set_defaults(func=cmd_report)
 
+    p = sub.add_parser("measurements", help="the docs' measurements page, made from the reference and benchmark tables")
+    p.add_argument("--reference", default="reference", metavar="DIR", help="the folder of committed reference tables")
+    p.add_argument(
+        "--results", default=None, metavar="DIR", help="a results folder whose benchmark tables win when newer"
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        metavar="OUT.md",
+        help="Markdown file (its pictures in the folder beside it of its name)",
+    )
+    p.set_defaults(func=cmd_measurements)
+
     p = sub.add_parser("config-reference", help="the config reference (config/README.md), made from the schema")
-    p.add_argument("--out", required=True, help="Markdown file (written atomically)")
+    p.add_argument("--out", required=True, metavar="OUT.md", help="Markdown file (written atomically)")
     p.set_defaults(func=cmd_config_reference)
 
     p = sub.add_parser(
         "study",
         help="the accuracy study's table (Parquet, Markdown) and a figure per scene, from its variants' fits",
     )
-    p.add_argument("--spec", required=True,
+    p.add_argument("--spec", required=True, type=_json_object,
                    help="JSON {variants: [{base, knob, value, flow, t0, collapse}], theory: {scene: {psi, inv_alpha}}, "
                    "exact_sigma_c: {scene: value}}")  # fmt: skip
-    p.add_argument("--paper", default="", help="the paper-scale config whose cost each figure marks (estimated)")
-    p.add_argument("--out", required=True, help="the table's Parquet; its .md and SCENE.pdf/.png/.parquet go beside it")
+    p.add_argument(
+        "--paper",
+        default="",
+        metavar="CONFIG.yaml",
+        help="the paper-scale config whose cost each figure marks (estimated)",
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        metavar="OUT.parquet",
+        help="the table; its .md and SCENE.pdf/.png/.parquet go beside it",
+    )
     p.set_defaults(func=cmd_study)
 
+    p = sub.add_parser("sizes", help="the finite-size study: the numbers at each L, their extrapolation, a figure")
+    p.add_argument(
+        "--spec",
+        required=True,
+        type=_json_object,
+        help="JSON {omega, members: [{family, scene, L, theory, t0, collapse}]} (collapse optional)",
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        metavar="OUT.parquet",
+        help="the table at each L; extrapolation.parquet, sizes.md and the figure (.pdf, .png) go beside it",
+    )
+    p.set_defaults(func=cmd_sizes)
+
     p = sub.add_parser("check-config", help="validate a config file and count its points")
-    p.add_argument("config")
+    p.add_argument("config", metavar="CONFIG.yaml")
     p.set_defaults(func=cmd_check_config)
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
-    logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    """Run the command line ``argv``: 0, or 2 for bad input (one line on stderr naming it), 3 for a
+    run that went wrong; ``--help`` and ``--version`` exit (SystemExit 0)."""
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as exit:  # argparse's one line (_Parser.error) is printed
+        if exit.code:
+            return exit.code
+        raise
+    logging.basicConfig(level=args.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+
+    def say(message) -> None:  # one line, whatever the message's own layout
+        print(f"yielding {args.command}: {' '.join(str(message).split())}", file=sys.stderr)
+
     try:
         args.func(args)
     except (cfg.ConfigError, Refused) as err:
-        print(f"yielding {args.command}: {err}", file=sys.stderr)
+        say(err)
         return 2
-    except (FileNotFoundError, IsADirectoryError) as err:  # an input file the command was given
-        print(f"yielding {args.command}: no such file: {err.filename or err}", file=sys.stderr)
+    except (FileNotFoundError, IsADirectoryError, NotADirectoryError) as err:  # an input file the command was given
+        say(f"no such file: {err.filename or err}")
         return 2
     except pyarrow.ArrowInvalid as err:  # an input that is not a Parquet file
-        print(f"yielding {args.command}: not a readable Parquet file: {str(err).splitlines()[0]}", file=sys.stderr)
+        say(f"not a readable Parquet file: {str(err).splitlines()[0]}")
+        return 2
+    except OSError as err:  # a path that cannot be read or written
+        if err.filename is None:
+            raise
+        say(f"{err.filename}: {err.strerror}")
         return 2
     except NonFiniteState as err:  # the run went wrong: say where, write nothing
-        print(f"yielding {args.command}: {err}", file=sys.stderr)
+        say(err)
         return 3
     return 0
 

@@ -1,4 +1,4 @@
-"""The pipeline's configuration: schema validation, physical checks, and the points a scene asks for.
+"""The pipeline's configuration: schema validation and physical checks (a scene's points: :mod:`.scenes`).
 
 The JSON schema ``config.schema.yaml`` (next to this file) is the one source of every key,
 type, range and default; the workflow validates with it through ``snakemake.utils.validate``
@@ -8,40 +8,21 @@ that names a missing scene, values that collide once formatted, physical limits)
 """
 
 import copy
-import functools
 import re
-from dataclasses import dataclass
-from pathlib import Path
 
 import jsonschema
 import numpy as np
-import yaml
 
+from .errors import ConfigError
 from .keys import fmt
 from .models import MODELS
+from .scenes import Point, grid_values, model_defaults, variants
+from .scenes import find_point as find_point  # the scene algebra's functions, as the workflow calls them
+from .scenes import previous_point as previous_point
+from .scenes import scene_points as scene_points
+from .schema import SCHEMA_PATH as SCHEMA_PATH
+from .schema import load_schema
 from .steady import Accuracy
-
-SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
-
-
-class ConfigError(ValueError):
-    """A configuration the pipeline refuses, with the offending key and value in the message."""
-
-
-def load_schema() -> dict:
-    """The schema, parsed once a process (libyaml's parser where present); a copy per call."""
-    return copy.deepcopy(_parsed_schema())
-
-
-@functools.cache
-def _parsed_schema() -> dict:
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    return yaml.load(SCHEMA_PATH.read_text(), Loader=loader)
-
-
-def model_defaults(model: str) -> dict:
-    """A model's parameters with the schema's defaults."""
-    return {k: v["default"] for k, v in load_schema()["$defs"][f"{model}_params"]["properties"].items()}
 
 
 def accuracy(**overrides) -> Accuracy:
@@ -145,14 +126,6 @@ def validate(config: dict) -> dict:
     return config
 
 
-def grid_values(spec) -> list[float]:
-    """The values of a driving grid: a list, or ``{logspace: [first_exponent, last_exponent, count]}``."""
-    if isinstance(spec, dict):
-        start, stop, num = spec["logspace"]
-        return [float(v) for v in np.logspace(start, stop, int(num))]
-    return [float(v) for v in spec]
-
-
 def _unique_formatted(values, where: str) -> None:
     seen = {}
     for i, v in enumerate(values):
@@ -202,6 +175,11 @@ def check(config: dict) -> None:
             _ordered(scene.get("fit_T0", {}), f"scenes.{name}.fit_T0", low, high)
         for key, value, why in model.check_params(scene["params"]):
             raise ConfigError(f"config key scenes.{name}.params.{key} = {value!r}: {why}")
+        if scene.get("threads", 1) != 1 and not model.USES_FFT:
+            raise ConfigError(
+                f"config key scenes.{name}.threads = {scene['threads']!r}: the {scene['model']} model has no "
+                "FFTs to thread (1 only)"
+            )
         _check_samples(scene, name)
     for fig, spec in config["figures"].items():
         if spec["kind"] == "collapse_quality":
@@ -226,9 +204,11 @@ def check(config: dict) -> None:
                     f"config key {where}: a trajectory figure draws a pt scene with temperatures [0], a = 0"
                 )
     _check_analysis_figures(config)
-    from .study import variants  # the study's variants are scenes: each is checked as one
+    variants(config, validate)  # the study's variants are scenes: each is checked as one
+    if config.get("finite_size", {}).get("families"):
+        from .analysis.finite_size import families
 
-    variants(config)
+        families(config)
 
 
 def _check_samples(scene: dict, name: str) -> None:
@@ -279,58 +259,11 @@ def _check_analysis_figures(config: dict) -> None:
             shown[kind, name] = fig
 
 
-@dataclass(frozen=True)
-class Point:
-    """One simulation job: a scene at one temperature and one driving value."""
-
-    scene: str
-    model: str
-    T: float
-    drive: str  # name of the driving variable ("gdot")
-    value: float
-
-    @property
-    def T_str(self) -> str:
-        return fmt(self.T)
-
-    @property
-    def value_str(self) -> str:
-        return fmt(self.value)
-
-    @property
-    def stem(self) -> str:
-        return f"{self.scene}/T={self.T_str}/{self.drive}={self.value_str}"
-
-
-def scene_points(config: dict, scene: str) -> list[Point]:
-    spec = config["scenes"][scene]
-    model = MODELS[spec["model"]]
-    return [
-        Point(scene, spec["model"], float(T), model.DRIVE, v)
-        for T in spec["temperatures"]
-        for v in grid_values(spec[model.DRIVE])
-    ]
-
-
-def previous_point(config: dict, p: Point) -> Point | None:
-    """The point a chained point starts from: same T, the next larger driving value."""
-    if config["scenes"][p.scene]["protocol"] != "chain":
-        return None
-    larger = [q for q in scene_points(config, p.scene) if q.T == p.T and q.value > p.value]
-    return min(larger, key=lambda q: q.value) if larger else None
-
-
-def find_point(config: dict, scene: str, T_str: str, value_str: str) -> Point:
-    """The point whose formatted temperature and driving value are the given wildcards."""
-    for p in scene_points(config, scene):
-        if p.T_str == T_str and p.value_str == value_str:
-            return p
-    raise ConfigError(f"scene {scene!r} has no point T={T_str}, value={value_str}")
-
-
 def point_arguments(config: dict, p: Point, with_accuracy: bool = True) -> list[str]:
     """The ``key=value`` arguments of ``yielding simulate`` for one point (exact values, repr)."""
     spec = config["scenes"][p.scene]
     accuracy = spec["accuracy"] if with_accuracy else {}
     args = {**spec["params"], **accuracy, "T": p.T, p.drive: p.value, "seed": spec["seed"]}
+    if spec.get("threads", 1) != 1:  # one thread, the default, is left out: the arguments stay as before threads
+        args["threads"] = spec["threads"]
     return [f"{k}={v!r}" if isinstance(v, float) else f"{k}={v}" for k, v in args.items()]

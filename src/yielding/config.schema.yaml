@@ -38,6 +38,30 @@ properties:
     type: object
     propertyNames: {pattern: "^fig[0-9]{2}_[A-Za-z0-9_]+$"}
     additionalProperties: {$ref: "#/$defs/figure"}
+  finite_size:
+    description: >
+      the finite-size study (`snakemake --cores 2 sizes`, not part of the default target): its
+      families, each one model at several lattice sizes L, are the study's L variants of a scene
+      with the scene itself (a family named after the scene), and those given here; each
+      number (sigma_c, the T = 0 beta, psi, 1/alpha) is extrapolated to L -> infinity as
+      x(L) = x_inf + c L^-omega (yielding.analysis.finite_size)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      omega:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: exponent of the finite-size correction c L^-omega (1, the leading 1/L term)
+      families:
+        type: object
+        default: {}
+        description: "{FAMILY: [scene, ...]}: scenes of the config that differ in L only (T = 0 suffices)"
+        additionalProperties:
+          type: array
+          minItems: 2
+          items: {type: string}
   study:
     description: >
       the accuracy study (`snakemake --cores 2 accuracy`, not part of the default target),
@@ -411,6 +435,15 @@ $defs:
           T = 0 points with the disorder seed moved by k - 1, as the scene SCENE__disorder_k,
           and the summary sets the spread of the K fits' sigma_c and beta beside their
           statistical errors
+      threads:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          threads of each of the scene's jobs (lattice models: FFTW's threads for the FFT pair,
+          the rule's threads and the SLURM CPUs); a result is the same bit for bit at a given
+          wisdom and thread count, and differs in rounding between counts. Threads can pay on
+          large lattices with free cores only (benchmarks/bench_threads.py); 1 keeps every result as before
       theory: {$ref: "#/$defs/theory"}
     allOf:
       - if: {properties: {model: {const: pt}}}
@@ -451,7 +484,13 @@ $defs:
         description: the scenes the figure draws
       caption: {type: string, description: the figure's title and the start of its report caption}
       claim: {type: string, description: "what the paper claims for this figure (the report's label 'paper')"}
-      deviation: {type: string, description: "a known deviation from the paper (the report's label 'deviation')"}
+      cause:
+        type: string
+        pattern: "^(?!.*[0-9][.][0-9])(?!.*[0-9]e-?[0-9])(?!.*[+]-)(?!.*±)[^\n]*$"
+        description: >-
+          why the figure is not reproduced, where a measurement shows it: one line naming that measurement, with
+          no typed measured number (no decimals, no error bars); shown with a verdict other than reproduced
+          (else the failing criteria are)
     allOf:
       - if: {properties: {kind: {const: flow_collapse}}}
         then:
@@ -461,7 +500,7 @@ $defs:
             kind: {}
             caption: {}
             claim: {}
-            deviation: {}
+            cause: {}
             scenes: {maxItems: 1}
             psi: {type: number, exclusiveMinimum: 0, description: exponent of T in gdot / T^psi}
             inv_alpha: {type: number, exclusiveMinimum: 0, description: exponent of T in (sigma - sigma_c) / T^(1/alpha)}
@@ -501,7 +540,7 @@ $defs:
             kind: {}
             caption: {}
             claim: {}
-            deviation: {}
+            cause: {}
             scenes: {maxItems: 1}
             strain:
               type: number
@@ -520,7 +559,7 @@ $defs:
             kind: {}
             caption: {}
             claim: {}
-            deviation: {}
+            cause: {}
             scenes: {maxItems: 1}
             T_max: {type: number, exclusiveMinimum: 0, default: 1.0e+300, description: highest temperature fitted}
             sigma_min: {type: number, default: -1.0e+300, description: smallest stress fitted}
@@ -566,7 +605,7 @@ $defs:
             kind: {}
             caption: {}
             claim: {}
-            deviation: {}
+            cause: {}
             scenes: {maxItems: 1}
             gdot:
               $ref: "#/$defs/grid"
@@ -578,5 +617,5 @@ $defs:
             kind: {}
             caption: {}
             claim: {}
-            deviation: {}
+            cause: {}
             scenes: {}

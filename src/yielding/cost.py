@@ -4,12 +4,15 @@ A point's wall time and run length (``wall_s``, ``t_sim``) are read off the reco
 its scene (``results/points``): at one temperature their logs are linear in log gdot (in
 sigma, for a stress-driven model) between the recorded driving values, and beyond them follow
 the least-squares line through them all; between recorded temperatures they are linear in
-log T, and T = 0 is read only from T = 0. Four corrections, each a scaling law:
+log T, and T = 0 is read only from T = 0. Five corrections, each a scaling law:
 
 - accuracy: a run stopped by its relative-error target lasts ``(rel_err_rec / rel_err)^2``
   times as long (the error of a mean falls as 1/sqrt(time));
 - size: a lattice step costs ``L^2 log L`` (an FFT pair), for the same run length;
 - step: a run of the same length takes ``dt_rec / dt`` times as many steps;
+- threads: a lattice step at ``n`` FFTW threads is ``S(L, n)`` times as fast as at one
+  (:func:`thread_speedup`), so a run takes ``S(L, n_rec) / S(L, n)`` times the recorded wall
+  time, and its job ``n`` cores;
 - machine: seconds here per second where the records ran, per kernel: the ratio of the two
   machines' times for a fixed workload (:func:`calibrate_kernels`, cached per host by
   ``yielding calibrate-kernels``).
@@ -27,10 +30,32 @@ import numpy as np
 import pandas as pd
 
 from .models import MODELS
+from .scenes import model_defaults, scene_points
 from .sources import cache_home
 
 RECORD_COLUMNS = ("scene", "model", "T", "gdot", "sigma", "observable", "wall_s", "steps", "t_sim", "stop_reason",
-                  "target_rel_err", "host", "dt")  # fmt: skip
+                  "target_rel_err", "host", "dt", "threads")  # fmt: skip
+
+# The parallel fraction p of a lattice step with FFTW threads, by model and L: Amdahl's
+# S(n) = 1 / (1 - p + p / n) through the 2-thread speed-up S2 of the step measured by
+# benchmarks/bench_threads.py (p = 2 (1 - 1 / S2), at least 0), rounded; between sizes linear
+# in log L, beyond them the nearest size's. Measured on a 2-core host that other jobs kept busy
+# (the table's load_average): a lower bound on what free cores give; rerun it where the jobs run.
+THREAD_FRACTION = {
+    "hamiltonian": {256: 0.0, 512: 0.03, 1024: 0.05, 2048: 0.0},
+    "epm": {256: 0.0, 512: 0.0, 1024: 0.0, 2048: 0.26},
+}
+
+
+def thread_speedup(model: str, L: float, threads: float) -> float:
+    """``S(L, n) = 1 / (1 - p(L) + p(L) / n)``, the step's speed-up at ``n`` threads over one
+    (:data:`THREAD_FRACTION`); 1 for a model without FFTs or one thread."""
+    if threads == 1 or model not in THREAD_FRACTION or not np.isfinite(L):
+        return 1.0
+    table = THREAD_FRACTION[model]
+    sizes = sorted(table)
+    p = float(np.interp(math.log(L), np.log(sizes), [table[k] for k in sizes]))
+    return 1.0 / (1.0 - p + p / threads)
 
 
 def load_records(folder) -> pd.DataFrame:
@@ -49,6 +74,7 @@ def as_records(table: pd.DataFrame) -> pd.DataFrame:
     """Result rows (points, or a flow curve's) as records: with ``L`` and the driving value ``drive``."""
     if "L" not in table:
         table = table.assign(L=np.nan)
+    table = table.assign(threads=table["threads"].fillna(1) if "threads" in table else 1)
     return table.assign(drive=table["gdot"].where(table["observable"] == "sigma", table["sigma"]))
 
 
@@ -96,7 +122,7 @@ def _log_at(rows: pd.DataFrame, T: float, value: float, log_drive: bool, column:
 def scaled_records(rows: pd.DataFrame, spec: dict) -> pd.DataFrame:
     """A scene's records brought to its config: ``t_sim`` times ``(rel_err_rec / rel_err)^2`` where
     the record stopped on its relative-error target, ``wall_s`` times that, ``L^2 log L`` per
-    step and ``dt_rec / dt`` (where both are known)."""
+    step, ``dt_rec / dt`` (where both are known) and ``S(L, n_rec) / S(L, n)`` (threads)."""
     target = float(spec["accuracy"]["rel_err"])
     stopped = (rows["stop_reason"] == "rel_err").to_numpy()
     accuracy = np.where(stopped, (rows["target_rel_err"].to_numpy(float) / target) ** 2, 1.0)
@@ -107,16 +133,21 @@ def scaled_records(rows: pd.DataFrame, spec: dict) -> pd.DataFrame:
     steps = np.ones(len(rows))
     if (dt := spec["params"].get("dt")) is not None and "dt" in rows:
         steps = np.nan_to_num(rows["dt"].to_numpy(float) / dt, nan=1.0)
-    return rows.assign(t_sim=rows["t_sim"] * accuracy, wall_s=rows["wall_s"] * accuracy * size * steps)
+    n = spec.get("threads", 1)
+    L_new = float(spec["params"].get("L", np.nan))
+    n_rec = rows["threads"].to_numpy(float) if "threads" in rows else np.ones(len(rows))
+    L_rec = rows["L"].to_numpy(float) if "L" in rows else np.full(len(rows), np.nan)
+    rec = [thread_speedup(spec["model"], size_rec, k) for size_rec, k in zip(L_rec, n_rec, strict=True)]
+    threads = np.array(rec, dtype=float) / thread_speedup(spec["model"], L_new, n)
+    return rows.assign(t_sim=rows["t_sim"] * accuracy, wall_s=rows["wall_s"] * accuracy * size * steps * threads)
 
 
 def predict(config: dict, records: pd.DataFrame, speed: float | dict = 1.0) -> pd.DataFrame:
-    """One row per point of ``config`` (validated): ``scene, model, T, value, seconds, t_sim, basis``.
+    """One row per point of ``config`` (validated): ``scene, model, T, value, seconds, t_sim, basis,
+    threads`` (``seconds``: wall time, on ``threads`` cores).
     ``basis``: ``record`` (read off the scene's records), ``t_max`` (that, cut where the run
     length reaches t_max) or ``bound`` (no records: the model's bound, t_sim NaN). ``speed``:
     seconds here per second where the records ran, one number or one per scene."""
-    from .config import scene_points
-
     out = []
     for scene, spec in config["scenes"].items():
         module = MODELS[spec["model"]]
@@ -124,26 +155,37 @@ def predict(config: dict, records: pd.DataFrame, speed: float | dict = 1.0) -> p
         rows = scaled_records(rows, spec)
         t_max = float(spec["accuracy"]["t_max"])
         factor = speed[scene] if isinstance(speed, dict) else speed
+        threads = spec.get("threads", 1)
         for p in scene_points(config, scene):
             log_wall = _log_at(rows, p.T, p.value, module.DRIVE == "gdot", "wall_s")
             if log_wall is None:
                 seconds, t_sim, basis = module.estimated_seconds(spec["params"], spec["accuracy"]), math.nan, "bound"
+                seconds /= thread_speedup(spec["model"], float(spec["params"].get("L", np.nan)), threads)
             else:
                 t_sim = math.exp(_log_at(rows, p.T, p.value, module.DRIVE == "gdot", "t_sim"))
                 seconds, basis = math.exp(log_wall) * factor, "record"
                 if t_sim > t_max:
                     seconds, t_sim, basis = seconds * t_max / t_sim, t_max, "t_max"
             out.append({"scene": scene, "model": spec["model"], "T": p.T, "value": p.value, "seconds": seconds,
-                        "t_sim": t_sim, "basis": basis})  # fmt: skip
+                        "t_sim": t_sim, "basis": basis, "threads": threads})  # fmt: skip
     return pd.DataFrame(out)
 
 
-def makespan(seconds, cores: int) -> float:
-    """Wall time of jobs of ``seconds`` on ``cores``, longest first to the least loaded core."""
-    loads = [0.0] * max(1, int(cores))
-    for s in sorted(seconds, reverse=True):
-        heapq.heapreplace(loads, loads[0] + s)
-    return max(loads)
+def makespan(seconds, cores: int, threads=None) -> float:
+    """Wall time of jobs of ``seconds`` on ``cores``, longest first to the least loaded core; a
+    job of ``threads`` k (default 1 each) takes the k least loaded cores, from when the last
+    of them is free."""
+    cores = max(1, int(cores))
+    if threads is None:
+        loads = [0.0] * cores
+        for s in sorted(seconds, reverse=True):
+            heapq.heapreplace(loads, loads[0] + s)
+        return max(loads)
+    loads = np.zeros(cores)
+    for s, k in sorted(zip(seconds, threads, strict=True), key=lambda job: -job[0]):
+        idle = np.argsort(loads)[: min(cores, int(k))]
+        loads[idle] = loads[idle].max() + s
+    return float(loads.max())
 
 
 def job_overhead(results) -> float:
@@ -168,8 +210,6 @@ def runtime_minutes(config: dict) -> dict[str, int]:
     """Each point's scheduler time limit in whole minutes, by its stem (``scene/T=../gdot=..``):
     ``RUNTIME_MARGIN`` times its wall time predicted from the run in ``config["runtime_from"]``
     where that run has records of its scene, else ``BOUND_MARGIN`` times its model's bound."""
-    from .config import scene_points
-
     folder = config.get("runtime_from", "")
     records = load_records(Path(folder) / "points") if folder else no_records()
     pred = predict(config, records)
@@ -202,8 +242,6 @@ def kernel_of(spec: dict) -> str:
 def calibrate_kernels() -> dict[str, float]:
     """Seconds of each workload of :data:`KERNELS` on this machine (about 2 s each; compiled
     first, then timed)."""
-    from .config import model_defaults
-
     seconds = {}
     for name, (model, params, T, drive, samples) in KERNELS.items():
         make = MODELS[model].make_system

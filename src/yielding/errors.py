@@ -1,4 +1,13 @@
-"""Errors the models raise, defined once for all of them."""
+"""Errors the models and the pipeline raise, defined once for all of them."""
+
+
+class ConfigError(ValueError):
+    """Input the pipeline refuses (a configuration, a command's argument or file), with the
+    offending key, value or file in the message; the command exits with status 2."""
+
+
+class BadState(ConfigError):
+    """A start state a model's system cannot take (another model's, another lattice's)."""
 
 
 class NonFiniteState(FloatingPointError):

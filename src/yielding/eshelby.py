@@ -16,6 +16,16 @@ uses (:func:`fftw_library_path` says where it is found; it is loaded on first us
 own plan objects (:meth:`EshelbyFFT.fft_pair`), and raw plans of the same problems (from the
 same wisdom) that compiled code executes without returning to Python (:func:`convolve`,
 called by :meth:`EshelbyFFT.apply` and by the models' Numba loops).
+
+Threads: a plan made for ``n`` threads (:func:`set_threads`, FFTW's OpenMP build, which pyFFTW's
+wheel bundles) splits each transform's independent rows and columns over ``n`` threads; each
+is computed as in one thread's plan of the same algorithm, so a given plan gives the same
+result bit for bit at its thread count. FFTW's wisdom is per thread count (the thread count is
+part of each problem's hash), so wisdom is measured for one count (:func:`export_wisdom`) and
+plans only that count (:func:`yielding.layout.wisdom` names its file). Its threads wait passively (asleep)
+between transforms, unless ``OMP_WAIT_POLICY`` is set: spinning, they hold a core that the serial
+passes, or another job on a busy host, need (``benchmarks/bench_threads.py``). One thread
+enters no OpenMP region, so the policy leaves one-thread runs as they were.
 """
 
 import ctypes
@@ -26,12 +36,14 @@ import os
 import sys
 import weakref
 
-import llvmlite.binding
-import numpy as np
-import pyfftw
-from numba import types
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # read once, when pyFFTW loads OpenMP (libgomp)
 
-from .sources import njit
+import llvmlite.binding  # noqa: E402
+import numpy as np  # noqa: E402
+import pyfftw  # noqa: E402
+from numba import types  # noqa: E402
+
+from .sources import njit  # noqa: E402
 
 FORMS = ("continuum", "lattice")
 
@@ -65,15 +77,16 @@ def elastic_field_numpy(e: np.ndarray, G: np.ndarray) -> np.ndarray:
     return np.fft.irfft2(G * np.fft.rfft2(e), s=e.shape)
 
 
-def fftw_library_path(pyfftw_dir: str, prefix: str) -> str | None:
-    """Where the double-precision FFTW that pyFFTW uses is, by this rule: the copy a pyFFTW
-    wheel bundles, ``PYFFTW_DIR/../pyfftw.libs/libfftw3-*.so*`` (the first by name); else
-    ``PREFIX/lib/libfftw3.so*`` (a conda environment's); else the system's,
-    ``ctypes.util.find_library("fftw3")``; None if none is found."""
-    patterns = (os.path.join(pyfftw_dir, os.pardir, "pyfftw.libs", "libfftw3-*.so*"),
-                os.path.join(prefix, "lib", "libfftw3.so*"))  # fmt: skip
+def fftw_library_path(pyfftw_dir: str, prefix: str, name: str = "fftw3") -> str | None:
+    """Where the double-precision FFTW that pyFFTW uses is (``name="fftw3_omp"``: its OpenMP
+    threads), by this rule: the copy a pyFFTW wheel bundles,
+    ``PYFFTW_DIR/../pyfftw.libs/libNAME-*.so*`` (the first by name); else
+    ``PREFIX/lib/libNAME.so*`` (a conda environment's); else the system's,
+    ``ctypes.util.find_library(NAME)``; None if none is found."""
+    patterns = (os.path.join(pyfftw_dir, os.pardir, "pyfftw.libs", f"lib{name}-*.so*"),
+                os.path.join(prefix, "lib", f"lib{name}.so*"))  # fmt: skip
     found = [path for pattern in patterns for path in sorted(glob.glob(pattern))]
-    return os.path.normpath(found[0]) if found else ctypes.util.find_library("fftw3")
+    return os.path.normpath(found[0]) if found else ctypes.util.find_library(name)
 
 
 @functools.cache
@@ -92,15 +105,40 @@ def _fftw() -> ctypes.CDLL:
     return lib
 
 
+@functools.cache
+def _fftw_threads() -> ctypes.CDLL:
+    """FFTW's OpenMP threads (the library beside :func:`_fftw`), initialised on first use."""
+    _fftw()
+    path = fftw_library_path(os.path.dirname(pyfftw.__file__), sys.prefix, "fftw3_omp")
+    if path is None:
+        raise ImportError("eshelby: FFTW's threads (libfftw3_omp) are not found: only threads = 1 is possible")
+    lib = ctypes.CDLL(path)
+    lib.fftw_plan_with_nthreads.argtypes = [ctypes.c_int]
+    if not lib.fftw_init_threads():
+        raise ImportError(f"eshelby: fftw_init_threads failed ({path})")
+    return lib
+
+
 _FFTW_MEASURE = 0
 _FFTW_WISDOM_ONLY = 1 << 21
 _WISDOM = {"name": ""}  # the wisdom imported, if any: every later plan must then come from it
+_THREADS = {"n": 1}  # FFTW threads of every plan made from now on (set_threads)
 
 
-def export_wisdom(sizes) -> bytes:
-    """The FFTW wisdom of the plans of every L in ``sizes``, measured now (FFTW_MEASURE)."""
+def set_threads(n: int) -> None:
+    """Make every later plan a plan for ``n`` FFTW threads (1: the serial plans)."""
+    if not (isinstance(n, int) and n >= 1):
+        raise ValueError(f"threads = {n!r}: must be an integer >= 1")
+    if n > 1:
+        _fftw_threads()
+    _THREADS["n"] = n
+
+
+def export_wisdom(sizes, threads: int = 1) -> bytes:
+    """The FFTW wisdom of the plans of every L in ``sizes`` at ``threads`` threads, measured
+    now (FFTW_MEASURE)."""
     for L in sizes:
-        EshelbyFFT(np.zeros((L, L // 2 + 1)), L)
+        EshelbyFFT(np.zeros((L, L // 2 + 1)), L, threads=threads)
     return pyfftw.export_wisdom()[0]
 
 
@@ -132,8 +170,9 @@ def _destroy_plans(*plans) -> None:
 
 
 class EshelbyFFT:
-    """``field <- IFFT(G_q FFT(source))`` with FFTW plans made once (one thread, FFTW_MEASURE,
-    or from imported wisdom only: :func:`import_wisdom`), on aligned buffers.
+    """``field <- IFFT(G_q FFT(source))`` with FFTW plans made once (FFTW_MEASURE, or from
+    imported wisdom only: :func:`import_wisdom`), for ``threads`` threads (default: the
+    process's, :func:`set_threads`), on aligned buffers.
 
     ``source`` and ``field`` are the plans' own real arrays (write into ``source``, read
     ``field``); the 1/N of the inverse transform is folded into the kernel, and nothing is
@@ -141,24 +180,30 @@ class EshelbyFFT:
     (both axes), for updates by a few sources.
     """
 
-    def __init__(self, G: np.ndarray, L: int):
+    def __init__(self, G: np.ndarray, L: int, threads: int | None = None):
         self.L = L
+        self.threads = threads = _THREADS["n"] if threads is None else threads
         self.source = pyfftw.empty_aligned((L, L), dtype="float64")
         self.field = pyfftw.empty_aligned((L, L), dtype="float64")
         self._spectrum = pyfftw.empty_aligned((L, L // 2 + 1), dtype="complex128")
         flags, raw = ("FFTW_MEASURE",), _FFTW_MEASURE
         if _WISDOM["name"]:
             flags, raw = (*flags, "FFTW_WISDOM_ONLY"), raw | _FFTW_WISDOM_ONLY
-        missing = f"fftw_wisdom: {_WISDOM['name']} has no plan for L = {L} (`yielding fftw-wisdom {L} --out FILE`)"
+        missing = f"fftw_wisdom: {_WISDOM['name']} has no plan for L = {L} at {threads} thread(s)"
+        missing += f" (`yielding fftw-wisdom {L} --threads {threads} --out FILE`)"
         try:
-            self._forward = pyfftw.FFTW(self.source, self._spectrum, axes=(0, 1), flags=flags)
+            self._forward = pyfftw.FFTW(self.source, self._spectrum, axes=(0, 1), flags=flags, threads=threads)
             self._inverse = pyfftw.FFTW(self._spectrum, self.field, axes=(0, 1), direction="FFTW_BACKWARD",
-                                        flags=flags)  # fmt: skip
+                                        flags=flags, threads=threads)  # fmt: skip
         except RuntimeError as e:
             raise ValueError(missing) from e
         fftw = _fftw()
+        if threads > 1:
+            _fftw_threads().fftw_plan_with_nthreads(threads)
         forward = fftw.fftw_plan_dft_r2c_2d(L, L, self.source.ctypes.data, self._spectrum.ctypes.data, raw)
         inverse = fftw.fftw_plan_dft_c2r_2d(L, L, self._spectrum.ctypes.data, self.field.ctypes.data, raw)
+        if threads > 1:
+            _fftw_threads().fftw_plan_with_nthreads(1)
         if not (forward and inverse):
             _destroy_plans(*(plan for plan in (forward, inverse) if plan))
             raise ValueError(missing)

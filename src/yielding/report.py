@@ -2,13 +2,18 @@
 docs can disagree with the code or with the run: the config reference (``config/README.md``)
 and the results page (``docs/results.md``)."""
 
+from glob import glob
 from pathlib import Path
 
 import pandas as pd
 
-from .analysis.summary import summary_markdown
+from . import layout
+from .analysis.summary import plus_minus, summary_markdown
+from .analysis.verdict import criteria_text, verdict_markdown
 from .config import load_schema
+from .errors import Refused
 
+IMAGES = "results_figures"  # the gallery's images, in a folder beside the page
 GROUPS = [("accuracy", "Accuracy (every model, key `accuracy`)"), ("pt_params", "Prandtl-Tomlinson (`model: pt`)"),
           ("hamiltonian_params", "Hamiltonian (`model: hamiltonian`)"),
           ("epm_params", "Elasto-plastic (`model: epm`)")]  # fmt: skip
@@ -80,41 +85,118 @@ def _benchmark_sections(folder: Path) -> list[str]:
     return out
 
 
-def results_page(results: Path) -> str:
-    """The results page of the run in ``results``: its summary (exponents against the theory and
-    the paper, master-curve and Johnson-Samwer constants), the T = 0 fits, the cost of its
-    points by model, and the benchmark tables it holds."""
-    results = Path(results)
-    summary = pd.read_parquet(results / "summary.parquet")
+def _measured(exponents: pd.DataFrame, scenes: list[str]) -> list[str]:
+    """The summary's numbers behind a figure's verdict: one line per scene."""
+    lines = []
+    for _, r in exponents[exponents["scene"].isin(scenes)].iterrows():
+        parts = [f"sigma_c (T = 0) = {plus_minus(r.get('sigma_c_T0'), r.get('sigma_c_T0_err'), 4)}"]
+        if r.get("T0_shape") == "flat":
+            parts.append("T = 0 curve flat")
+        else:
+            beta = plus_minus(r.get("beta_T0"), r.get("beta_T0_err"))
+            parts.append(f"beta (T = 0) = {beta} (theory {r['theory_beta']:.4g})")
+        for key, name in (("psi", "psi"), ("inv_alpha", "1/alpha")):
+            window = r.get(f"{key}_window_sys", float("nan"))
+            extra = f", window {window:.2g}" if pd.notna(window) else ""
+            value = plus_minus(r.get(key), r.get(f"{key}_err"))
+            parts.append(f"{name} = {value}{extra} (theory {r[f'theory_{key}']:.4g})")
+        s_min, s_theory = r.get("S_min", float("nan")), r.get("theory_S", float("nan"))
+        parts.append(f"S_min = {s_min:.3g}, S at the theory's exponents = {s_theory:.3g}")
+        lines.append(f"- `{r['scene']}`: " + "; ".join(parts))
+    return lines
+
+
+def gallery(results: Path, tables: dict, images: str) -> list[str]:
+    """The verdict table, the forest plot, then each judged figure: its image (``images/NAME.png``),
+    the paper's claim, the summary's numbers, the verdict and its cause."""
+    figures, exponents = tables.get("figures", pd.DataFrame()), tables.get("exponents", pd.DataFrame())
+    if not len(figures):
+        return []
+    out = ["## Verdicts", "", verdict_markdown(figures, cause=False), "", criteria_text(), ""]
+    if Path(layout.figure(results, "exponents", "png")).exists():
+        image = f"![Exponents over the theory's]({images}/exponents.png)"
+        out += ["## The exponents against the theory", "", image, ""]
+    for _, f in figures.iterrows():
+        out += [f"## {f['figure']}", ""]
+        if Path(layout.figure(results, f["figure"], "png")).exists():
+            out += [f"![{f['figure']}]({images}/{f['figure']}.png)", ""]
+        if f.get("caption"):
+            out += [f"*{f['caption']}*", ""]
+        out += [f"**The paper:** {f['claim'] or '(no claim in the config)'}", ""]
+        measured = _measured(exponents, f["scenes"].split(", ")) if len(exponents) else []
+        if measured:
+            out += ["**Measured:**", "", *measured, ""]
+        out += [f"**Verdict: {f['verdict']}** ({f['held']} of {f['criteria']} criteria hold)."]
+        if f["cause"]:
+            out += [f"Cause: {f['cause']}."]
+        out += [""]
+    return out
+
+
+def gallery_images(results: Path, tables: dict) -> list[Path]:
+    """The PNGs the gallery links: the forest plot and each judged figure's, where they exist."""
+    names = ["exponents", *tables.get("figures", pd.DataFrame({"figure": []}))["figure"]]
+    return [p for p in (Path(layout.figure(results, n, "png")) for n in names) if p.exists()]
+
+
+README_BLOCK = ("<!-- verdicts: begin -->", "<!-- verdicts: end -->")
+
+
+def readme_with_verdicts(readme: str, tables: dict) -> str:
+    """``readme`` with the text between its :data:`README_BLOCK` markers replaced by the verdict
+    table (figure, claim, verdict) of the summary ``tables``."""
+    begin, end = README_BLOCK
+    if begin not in readme or end not in readme:
+        raise Refused(f"the README has no verdict block ({begin} ... {end})")
+    head, rest = readme.split(begin, 1)
+    table = verdict_markdown(tables["figures"], cause=False)
+    return f"{head}{begin}\n{table}\n{end}{rest.split(end, 1)[1]}"
+
+
+def read_summary(results: Path) -> dict[str, pd.DataFrame]:
+    """The run's summary tables by name, each without its all-NaN columns."""
+    summary = pd.read_parquet(layout.summary(results, "parquet"))
     tables = {name: rows.drop(columns="table").dropna(axis=1, how="all") for name, rows in summary.groupby("table")}
     tables.setdefault("constants", pd.DataFrame())
+    return tables
+
+
+def results_page(results: Path, images: str = IMAGES) -> str:
+    """The results page of the run in ``results``: the gallery (verdicts, the forest plot, each
+    paper figure with its claim, numbers and verdict), then its summary (exponents against the
+    theory and the paper, master-curve and Johnson-Samwer constants), the T = 0 fits, the cost of
+    its points by model, and the benchmark tables it holds. Images are linked as ``images/NAME.png``."""
+    results = Path(results)
+    tables = read_summary(results)
     out = [
         "# Results of the run",
         "",
         f"Made by `yielding report {results}` from the run's own files; every number below is that run's.",
         "",
+        *gallery(results, tables, images),
     ]
-    fits = sorted((results / "fits").glob("*/T0.parquet"))
+    fits = sorted(glob(layout.fit(results, "*", "T0")))
     if fits:
         t0 = pd.concat([pd.read_parquet(p) for p in fits], ignore_index=True)
         cols = ["scene", "shape", "sigma_c", "sigma_c_err", "beta", "beta_boot_err", "chi2_dof", "n_points",
                 "gdot_min", "gdot_max", "range_rule"]  # fmt: skip
         out += ["## T = 0 fits", "", t0[[c for c in cols if c in t0]].to_markdown(index=False, floatfmt=".4g"), ""]
-    out += [summary_markdown(tables).replace("# Summary:", "## Summary:", 1), ""]
-    points = sorted((results / "points").glob("*/*/*.parquet"))
+    summary = summary_markdown({k: v for k, v in tables.items() if k != "figures"})
+    out += ["#" + line if line.startswith("#") else line for line in summary.splitlines()] + [""]
+    points = sorted(glob(layout.point(results, "*", "*", "*", "*")))
     if points:
         rows = pd.concat([pd.read_parquet(p, columns=["model", "scene", "wall_s"]) for p in points])
         cost = rows.groupby("model")["wall_s"].agg(points="size", wall_s="sum").reset_index()
         cost["share"] = cost["wall_s"] / cost["wall_s"].sum()
         out += ["## Where the simulation time went", "", "The points' own wall time (`wall_s`), by model:", "",
                 cost.to_markdown(index=False, floatfmt=".3g"), ""]  # fmt: skip
-        jobs = sorted((results / "benchmarks" / "simulate").glob("**/*.tsv"))
+        jobs = sorted(glob(layout.benchmark(results, "simulate", "**/*"), recursive=True))
         if jobs:
             job_s = sum(float(pd.read_csv(p, sep="\t")["s"].iloc[0]) for p in jobs)
             out += [f"The simulate jobs ran {job_s:.0f} s in all (Snakemake's `benchmark` files); "
                     f"{cost['wall_s'].sum() / job_s:.0%} of that was simulation, the rest process start, "
                     "imports, compiled-code loads and FFT plans.", ""]  # fmt: skip
-    out += _study_section(results / "study" / "accuracy.parquet")
+    out += _study_section(Path(layout.study(results, "accuracy.parquet")))
     out += _benchmark_sections(results / "benchmarks")
     return "\n".join(out)
 

@@ -10,39 +10,10 @@ kept. Each sample runs through the workflow's points, flow curve and T = 0 fit;
 fits, which the summary sets beside the scene's statistical errors.
 """
 
-import copy
-
 import numpy as np
 import pandas as pd
 
-from .study import SEPARATOR
-
-TAG = "disorder_"  # sample scene: SCENE__disorder_k
-
-
-def samples_of(name: str, scene: dict) -> dict[str, dict]:
-    """``{name__disorder_k: sample}`` of the scene ``name`` (none where ``disorder_samples`` is 1)."""
-    own = scene.get("params", {}).get("disorder_seed", -1)
-    own = scene["seed"] if own < 0 else own
-    out = {}
-    for k in range(2, scene.get("disorder_samples", 1) + 1):
-        sample = copy.deepcopy(scene)
-        sample["temperatures"] = [0]
-        sample["params"]["disorder_seed"] = own + k - 1
-        sample["disorder_samples"] = 1
-        sample.pop("theory", None)  # a sample is not compared with the theory on its own
-        out[f"{name}{SEPARATOR}{TAG}{k}"] = sample
-    return out
-
-
-def sample_scenes(config: dict) -> dict[str, dict]:
-    """The disorder samples of every scene of ``config``, as :func:`samples_of` names them."""
-    return {k: v for name, scene in config["scenes"].items() for k, v in samples_of(name, scene).items()}
-
-
-def with_samples(config: dict) -> dict:
-    """``config`` with its scenes' disorder samples among its scenes."""
-    return config | {"scenes": config["scenes"] | sample_scenes(config)}
+from .scenes import SEPARATOR, TAG, sample_scenes, samples_of, with_samples
 
 
 def estimate_inputs(config: dict, records: pd.DataFrame) -> tuple[dict, pd.DataFrame]:

@@ -3,6 +3,7 @@
 import logging
 import time
 
+from .errors import BadState
 from .io import provenance
 from .keys import fmt
 from .models import MODELS
@@ -23,7 +24,13 @@ def simulate_point(
     """
     mod = MODELS[model]
     keys = (fmt(T), fmt(drive))
-    system = mod.make_system(params, T, drive, seed, state)
+    try:
+        system = mod.make_system(params, T, drive, seed, state)
+    except (KeyError, ValueError, TypeError, IndexError) as err:
+        if state is None:
+            raise
+        why = f"no {err}" if isinstance(err, KeyError) else " ".join(str(err).split())
+        raise BadState(f"not a state of this {model} point ({why})") from None
     log.info("%s: T=%s %s=%s params=%s accuracy=%s", model, keys[0], mod.DRIVE, keys[1], params, accuracy)
     wall, cpu = time.perf_counter(), time.process_time()
     result = run_to_steady_state(system, accuracy, checkpoint=checkpoint)

@@ -192,11 +192,43 @@ def target_met(est: Estimate, acc: Accuracy, covered: bool = True) -> str | None
     return None
 
 
-def eta(est: Estimate, acc: Accuracy, done: int, max_samples: int, elapsed: float) -> float:
-    """Wall seconds left, if the error falls as 1/sqrt(samples): the samples that meet the
-    relative target (and ``min_eff``), at most ``max_samples``, at the pace so far."""
-    need = done * max((est.rel_err / acc.rel_err) ** 2 if acc.rel_err > 0 else 1.0, acc.min_eff / max(est.n_eff, 1e-9))
-    return elapsed * max(0.0, min(need, max_samples) / done - 1.0)
+def eta(
+    est: Estimate,
+    acc: Accuracy,
+    done: int,
+    max_samples: int,
+    pace: float,
+    *,
+    met_at: int = 0,
+    kept_time: float = np.inf,
+    min_time: float = 0.0,
+    sample_time: float = 1.0,
+) -> tuple[float, str]:
+    """(wall seconds left, what the stop waits for): the samples the run needs for each condition
+    of its stop, the largest of them, at most ``max_samples``, at ``pace`` wall seconds a sample.
+
+    The conditions: the error (relative or absolute target, whichever comes first, if the error
+    falls as 1/sqrt(samples)), ``min_eff`` effective samples, a kept part of at least
+    ``min_time`` (``kept_time`` now, ``sample_time`` a sample), and the confirmation: a target
+    first met after n samples (``met_at``; or when all the others are met, if not yet) must hold
+    again after ``CONFIRM`` n. ``t_max``: the cap comes first."""
+    if met_at:
+        need, what = CONFIRM * met_at, "the confirmation of the target met"
+    else:
+        grow = [(est.rel_err / acc.rel_err) ** 2 if acc.rel_err > 0 else np.inf]
+        if acc.abs_err > 0:
+            grow.append((est.stderr / acc.abs_err) ** 2)
+        wants = {
+            "rel_err" if grow[0] <= min(grow) else "abs_err": done * min(grow),
+            "min_eff": done * acc.min_eff / max(est.n_eff, 1e-9),
+            "min_time": done + max(0.0, min_time - kept_time) / sample_time,
+        }
+        what = max(wants, key=wants.get)
+        need = CONFIRM * max(wants[what], done)
+        what = f"{what}, then the confirmation"
+    if need >= max_samples:
+        need, what = max_samples, "t_max"
+    return pace * max(0.0, need - done), what
 
 
 def run_to_steady_state(
@@ -230,6 +262,7 @@ def run_to_steady_state(
     done = int(saved["done"]) if saved is not None else 0
     met_at = int(saved["met_at"]) if saved is not None and "met_at" in saved else 0  # samples when first met
     start = last_report = time.monotonic()
+    started = done  # samples before this process (a resumed run's): the pace counts only its own
     while True:
         chunk = int(min(max(first_chunk, done // 4), max_chunk, max_samples - done))
         samples = system.advance(chunk)
@@ -248,7 +281,20 @@ def run_to_steady_state(
             now = time.monotonic()
             if reason or now - last_report >= report_every:
                 last_report = now
-                left = f", about {eta(est, acc, done, max_samples, now - start):.0f} s left"
+                kept = (est.n - est.truncated) * block_time
+                pace = (now - start) / max(done - started, 1)
+                seconds, what = eta(
+                    est,
+                    acc,
+                    done,
+                    max_samples,
+                    pace,
+                    met_at=met_at,
+                    kept_time=kept,
+                    min_time=system.min_time,
+                    sample_time=sample_time,
+                )
+                left = f", about {seconds:.0f} s left (waiting for {what})"
                 _progress(system, est, acc, f" -> stop ({reason})" if reason else left)
             if reason:
                 return _result(system, est, reason, burned * sample_time + est.truncated * block_time, block_time)

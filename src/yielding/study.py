@@ -21,103 +21,25 @@ through the workflow as a scene does (points, flow curve, T = 0 fit, collapse fi
   error, one of them strictly.
 """
 
-import copy
-import re
-
 import numpy as np
 import pandas as pd
 
-from .analysis.fits import MIN_POINTS
-from .config import ConfigError, grid_values, model_defaults, validate
-from .keys import fmt
-from .models import MODELS
+from . import scenes
+from .config import validate
+from .cost import as_records, predict
+from .scenes import point_scene as point_scene  # as the workflow and check-config call it
 
-SEPARATOR = "__"  # variant scene: SCENE__KNOB_VALUE
 MEASURES = ("sigma_c_error", "beta_error", "theory_S")
 
 
-def _slug(value) -> str:
-    """A value as scene-name characters: 0.05 -> 0p05, 1e-05 -> 1em05."""
-    text = fmt(value) if isinstance(value, int | float) and not isinstance(value, bool) else str(value)
-    return re.sub(r"[^A-Za-z0-9_]", "", text.replace(".", "p").replace("-", "m"))
-
-
 def variants(config: dict) -> dict[str, dict]:
-    """``{name: {"scene": variant scene, "base": SCENE, "knob": KNOB, "value": value}}`` of the
-    config's study, each variant validated as a scene; :class:`ConfigError` names the study key."""
-    out = {}
-    for base, entry in config.get("study", {}).items():
-        if base not in config["scenes"]:
-            raise ConfigError(f"config key study.{base}: no such scene (scenes: {sorted(config['scenes'])})")
-        scene = config["scenes"][base]
-        _check_studied(config, base)
-        drive = MODELS[scene["model"]].DRIVE
-        for knob, values in entry["knobs"].items():
-            for i, value in enumerate(values):
-                where = f"study.{base}.knobs.{knob}[{i}]"
-                variant = _vary(scene, knob, value, drive, f"config key {where} = {value!r}")
-                if variant == scene:
-                    raise ConfigError(f"config key {where} = {value!r}: the scene's own setting; a variant differs")
-                name = f"{base}{SEPARATOR}{knob}_{_slug(value)}"
-                if name in out or name in config["scenes"]:
-                    raise ConfigError(f"config key {where} = {value!r}: repeats a value (variant {name})")
-                try:
-                    validate({"scenes": {name: variant}, "figures": {}})
-                except ConfigError as err:  # its reason, without the variant's own key
-                    why = str(err).split(": ", 1)[-1] if str(err).startswith("config key") else str(err)
-                    raise ConfigError(f"config key {where} = {value!r}: {why}") from None
-                out[name] = {"scene": variant, "base": base, "knob": knob, "value": value}
-    return out
-
-
-def _check_studied(config: dict, base: str) -> None:
-    """A studied scene has what its headline numbers need: T = 0 (sigma_c, beta), a theory
-    (beta's error, S) and a collapse_quality figure (the collapse fit's settings)."""
-    scene = config["scenes"][base]
-    shown = any(f["kind"] == "collapse_quality" and base in f["scenes"] for f in config["figures"].values())
-    for lacks, missing in ((0 not in scene["temperatures"], "T = 0 among its temperatures"),
-                           ("theory" not in scene, "a theory entry"),
-                           (not shown, "a collapse_quality figure that shows it")):  # fmt: skip
-        if lacks:
-            raise ConfigError(f"config key study.{base}: a studied scene needs {missing}")
-
-
-def _vary(scene: dict, knob: str, value, drive: str, where: str) -> dict:
-    """``scene`` with one knob set to ``value``."""
-    variant = copy.deepcopy(scene)
-    if knob in variant["accuracy"]:
-        variant["accuracy"][knob] = value
-    elif knob == f"{drive}_min":
-        grid = [v for v in grid_values(scene[drive]) if v >= value * (1 - 1e-9)]
-        if len(grid) == len(grid_values(scene[drive])):
-            raise ConfigError(f"{where}: keeps every {drive} value, the scene's own setting; a variant differs")
-        if len(grid) < MIN_POINTS:
-            raise ConfigError(
-                f"{where}: leaves {len(grid)} of the scene's {drive} values; the T = 0 fit needs {MIN_POINTS}"
-            )
-        variant[drive] = grid
-    elif knob in model_defaults(scene["model"]):
-        variant["params"][knob] = value
-    else:
-        raise ConfigError(
-            f"{where}: not a knob; one of {', '.join(scene['accuracy'])}, {drive}_min or a {scene['model']} parameter "
-            f"({', '.join(sorted(model_defaults(scene['model'])))})"
-        )
-    return variant
+    """The study's variant scenes (:func:`yielding.scenes.variants`), each validated as a scene."""
+    return scenes.variants(config, validate)
 
 
 def with_variants(config: dict) -> dict:
-    """``config`` with the study's variant scenes among its scenes (the study's own is unchanged)."""
-    return config | {"scenes": config["scenes"] | {n: v["scene"] for n, v in variants(config).items()}}
-
-
-def point_scene(study: dict, name: str) -> str:
-    """The scene whose point files hold ``name``'s points (``study``: :func:`variants`): a
-    ``*_min`` variant's are its base scene's, the same points by the same seed."""
-    meta = study.get(name)
-    if meta is not None and meta["knob"].endswith("_min"):
-        return meta["base"]
-    return name
+    """``config`` with the study's variant scenes (:func:`variants`) among its scenes."""
+    return scenes.with_variants(config, validate)
 
 
 def variant_row(meta: dict, flow: pd.DataFrame, t0: dict, collapse: dict, theory: dict) -> dict:
@@ -141,8 +63,6 @@ def variant_row(meta: dict, flow: pd.DataFrame, t0: dict, collapse: dict, theory
 def paper_seconds(paper: dict | None, base: str, flow: pd.DataFrame) -> float:
     """The core-seconds of scene ``base`` in the (validated) ``paper`` config, predicted from the
     points in ``flow`` (:func:`yielding.cost.predict`); NaN where the paper config lacks it."""
-    from .cost import as_records, predict
-
     if paper is None or base not in paper["scenes"]:
         return float("nan")
     one = paper | {"scenes": {base: paper["scenes"][base]}}

@@ -5,9 +5,9 @@ rule flowcurve:
     input:
         lambda w: scene_point_files(w.scene),
     output:
-        f"{RESULTS}/flowcurves/{{scene}}.parquet",
+        layout.flowcurve(RESULTS, "{scene}"),
     log:
-        f"{RESULTS}/logs/flowcurve/{{scene}}.log",
+        layout.log(RESULTS, "flowcurve", "{scene}"),
     conda:
         "../envs/yielding.yaml"
     shell:
@@ -19,18 +19,19 @@ rule summary:
     input:
         summary_fits,
     output:
-        table=f"{RESULTS}/summary.parquet",
+        table=layout.summary(RESULTS, "parquet"),
         markdown=report(
-            f"{RESULTS}/summary.md",
+            layout.summary(RESULTS, "md"),
             caption="../report/summary.rst",
             category="Summary",
         ),
     log:
-        f"{RESULTS}/logs/summary.log",
+        layout.log(RESULTS, "summary", "summary"),
     conda:
         "../envs/yielding.yaml"
     params:
         theory=lambda w: json.dumps(theories()),
+        figures=lambda w: json.dumps(paper_figures()),
     shell:
-        "python -m yielding summary {input} --theory {params.theory:q}"
+        "python -m yielding summary {input} --theory {params.theory:q} --figures {params.figures:q}"
         " --out {output.table} --markdown {output.markdown} 2> {log}"

@@ -13,7 +13,7 @@ FIGURE_FITS = {
 
 def scene_fits(kind, scene):
     """The fit tables of one scene that a figure of this kind draws."""
-    return [f"{RESULTS}/fits/{scene}/{name}.parquet" for name in FIGURE_FITS[kind]]
+    return [layout.fit(RESULTS, scene, name) for name in FIGURE_FITS[kind]]
 
 
 def analysis_inputs(spec):
@@ -21,8 +21,7 @@ def analysis_inputs(spec):
     return [
         path
         for scene in spec["scenes"]
-        for path in [f"{RESULTS}/flowcurves/{scene}.parquet"]
-        + scene_fits(spec["kind"], scene)
+        for path in [layout.flowcurve(RESULTS, scene)] + scene_fits(spec["kind"], scene)
     ]
 
 
@@ -42,13 +41,13 @@ def figure_settings(spec):
     return {
         k: v
         for k, v in spec.items()
-        if k not in ("kind", "scenes", "caption", "claim", "deviation")
+        if k not in ("kind", "scenes", "caption", "claim", "cause")
     }
 
 
 def figure_labels(wildcards, input, output):
     """The report's labels of a figure, read when the report is made: what the paper claims,
-    what the run measured (from the figure's numbers and its fits), any known deviation.
+    what the run measured (from the figure's numbers and its fits).
     """
     from yielding.report import measured
 
@@ -62,7 +61,6 @@ def figure_labels(wildcards, input, output):
         "figure": wildcards.fig,
         "paper": spec.get("claim", ""),
         "measured": measured(output.numbers, fits),
-        "deviation": spec.get("deviation", ""),
     }
 
 
@@ -70,7 +68,7 @@ def collapse_sigma_c_input(wildcards):
     """The scene's T = 0 fit where its collapse fit holds sigma_c there (sigma_c: T0), else none."""
     spec = analysis_figure("collapse_quality", wildcards.scene)
     if spec.get("sigma_c", "free") == "T0":
-        return f"{RESULTS}/fits/{wildcards.scene}/T0.parquet"
+        return layout.fit(RESULTS, wildcards.scene, "T0")
     return []
 
 
@@ -131,7 +129,7 @@ def summary_fits(wildcards):
     """The T = 0 fits of the scenes with a theory entry and of their disorder samples, and
     every analysis figure's fits."""
     t0 = [
-        f"{RESULTS}/fits/{scene}/T0.parquet"
+        layout.fit(RESULTS, scene, "T0")
         for scene, spec in config["scenes"].items()
         if "theory" in spec and 0 in spec["temperatures"]
     ]
@@ -144,6 +142,18 @@ def summary_fits(wildcards):
         if not path.endswith("_landscape.parquet")
     ]
     return list(dict.fromkeys(t0 + ysamples.sample_files(config, RESULTS) + shown))
+
+
+def paper_figures():
+    """{figure: {scenes, caption, claim, cause}} of the figures the summary judges: all but the
+    free collapse fits' (collapse_quality), which are this workflow's, not the paper's.
+    """
+    keys = ("scenes", "caption", "claim", "cause")
+    return {
+        name: {k: spec[k] for k in keys if k in spec}
+        for name, spec in config["figures"].items()
+        if spec["kind"] != "collapse_quality"
+    }
 
 
 def theories():
@@ -166,9 +176,9 @@ def study_rows():
     return [
         row
         | {
-            "flow": f"{RESULTS}/flowcurves/{row['name']}.parquet",
-            "t0": f"{RESULTS}/fits/{row['name']}/T0.parquet",
-            "collapse": f"{RESULTS}/fits/{row['name']}/collapse.parquet",
+            "flow": layout.flowcurve(RESULTS, row["name"]),
+            "t0": layout.fit(RESULTS, row["name"], "T0"),
+            "collapse": layout.fit(RESULTS, row["name"], "collapse"),
         }
         for row in rows
     ]
@@ -197,12 +207,60 @@ def study_outputs():
             " (config/config.yaml has one)"
         )
     figures = [
-        f"{RESULTS}/study/{base}.{ext}"
+        layout.study(RESULTS, f"{base}.{ext}")
         for base in config["study"]
         for ext in ("pdf", "png", "parquet")
     ]
     return [
-        f"{RESULTS}/study/accuracy.parquet",
-        f"{RESULTS}/study/accuracy.md",
+        layout.study(RESULTS, "accuracy.parquet"),
+        layout.study(RESULTS, "accuracy.md"),
         *figures,
     ]
+
+
+# The finite-size study (workflow/rules/sizes.smk).
+
+SIZE_FAMILIES = yfinite.families(config)
+SIZE_FILES = (
+    "sizes.parquet",
+    "extrapolation.parquet",
+    "sizes.md",
+    "sizes.pdf",
+    "sizes.png",
+)
+
+
+def size_members():
+    """Each family's scenes with their L, T = 0 fit and, where the scene has a collapse fit
+    (T > 0 and a collapse_quality figure for it or its study's scene), that fit."""
+    out = []
+    for family, members in SIZE_FAMILIES.items():
+        for scene, L in members:
+            spec = WITH_STUDY["scenes"][scene]
+            base = STUDY[scene]["base"] if scene in STUDY else scene
+            shown = any(
+                f["kind"] == "collapse_quality" and base in f["scenes"]
+                for f in config["figures"].values()
+            )
+            fits = {"t0": layout.fit(RESULTS, scene, "T0")}
+            if shown and any(T > 0 for T in spec["temperatures"]):
+                fits["collapse"] = layout.fit(RESULTS, scene, "collapse")
+            theory = WITH_STUDY["scenes"][base].get("theory", {})
+            out.append(
+                {"family": family, "scene": scene, "L": L, "theory": theory} | fits
+            )
+    return out
+
+
+def size_spec(wildcards):
+    omega = config.get("finite_size", {}).get("omega", 1.0)
+    return json.dumps({"omega": omega, "members": size_members()})
+
+
+def size_outputs():
+    if not SIZE_FAMILIES:
+        raise WorkflowError(
+            "the config has no finite-size families (a study of L, or finite_size.families):"
+            " the sizes target needs them (config/sizes.yaml has them)"
+        )
+    return [layout.finite_size(RESULTS, name) for name in SIZE_FILES]

@@ -14,7 +14,9 @@ sys.path.insert(0, str(SRC))
 
 import dataclasses  # noqa: E402
 import jsonschema  # noqa: E402
+import yielding.analysis.finite_size as yfinite  # noqa: E402
 import yielding.config as ycfg  # noqa: E402
+import yielding.layout as layout  # noqa: E402
 import yielding.samples as ysamples  # noqa: E402
 import yielding.study as ystudy  # noqa: E402
 
@@ -69,7 +71,7 @@ def runtimes():
 
 
 def point_file(p):
-    return f"{RESULTS}/points/{p.stem}.parquet"
+    return layout.point(RESULTS, p.scene, p.T_str, p.drive, p.value_str)
 
 
 def scene_point_files(scene):
@@ -82,7 +84,7 @@ def scene_point_files(scene):
 
 
 def state_file(p):
-    return f"{RESULTS}/states/{p.stem}.npz"
+    return layout.state(RESULTS, p.scene, p.T_str, p.drive, p.value_str)
 
 
 def point_inputs(wildcards):
@@ -94,7 +96,9 @@ def point_inputs(wildcards):
     scene = WITH_STUDY["scenes"][wildcards.scene]
     inputs = {"state": state_file(q)} if q else {}
     if ycfg.MODELS[scene["model"]].USES_FFT:
-        inputs["wisdom"] = f"{RESULTS}/fftw/L={scene['params']['L']}.wisdom"
+        inputs["wisdom"] = layout.wisdom(
+            RESULTS, scene["params"]["L"], scene.get("threads", 1)
+        )
     return inputs
 
 
@@ -130,7 +134,7 @@ def figure_spec(fig):
 def trajectory_files(fig):
     scene = config["scenes"][figure_spec(fig)["scenes"][0]]
     return [
-        f"{RESULTS}/trajectories/{fig}/gdot={ycfg.fmt(g)}.parquet"
+        layout.trajectory(RESULTS, fig, ycfg.fmt(g))
         for g in ycfg.grid_values(scene["gdot"])
     ]
 
@@ -140,15 +144,13 @@ def figure_inputs(wildcards):
     scene = spec["scenes"][0]
     if spec["kind"] == "trajectory":
         return trajectory_files(wildcards.fig)
-    inputs = [f"{RESULTS}/flowcurves/{scene}.parquet"]
+    inputs = [layout.flowcurve(RESULTS, scene)]
     if 0 in config["scenes"][scene]["temperatures"]:
-        inputs.append(f"{RESULTS}/fits/{scene}/T0.parquet")
+        inputs.append(layout.fit(RESULTS, scene, "T0"))
     return inputs
 
 
 def all_figures():
     return [
-        f"{RESULTS}/figures/{fig}.{ext}"
-        for fig in config["figures"]
-        for ext in ("pdf", "png", "parquet")
+        path for fig in config["figures"] for path in layout.figure_files(RESULTS, fig)
     ]

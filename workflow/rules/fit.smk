@@ -3,11 +3,11 @@
 
 rule fit_t0:
     input:
-        f"{RESULTS}/flowcurves/{{scene}}.parquet",
+        layout.flowcurve(RESULTS, "{scene}"),
     output:
-        f"{RESULTS}/fits/{{scene}}/T0.parquet",
+        layout.fit(RESULTS, "{scene}", "T0"),
     log:
-        f"{RESULTS}/logs/fit_t0/{{scene}}.log",
+        layout.log(RESULTS, "fit_t0", "{scene}"),
     conda:
         "../envs/yielding.yaml"
     params:
@@ -19,15 +19,15 @@ rule fit_t0:
 
 rule fit_collapse:
     input:
-        flow=f"{RESULTS}/flowcurves/{{scene}}.parquet",
+        flow=layout.flowcurve(RESULTS, "{scene}"),
         t0=collapse_sigma_c_input,
     output:
-        fit=f"{RESULTS}/fits/{{scene}}/collapse.parquet",
-        landscape=f"{RESULTS}/fits/{{scene}}/collapse_landscape.parquet",
+        fit=layout.fit(RESULTS, "{scene}", "collapse"),
+        landscape=layout.fit(RESULTS, "{scene}", "collapse_landscape"),
     log:
-        f"{RESULTS}/logs/fit_collapse/{{scene}}.log",
+        layout.log(RESULTS, "fit_collapse", "{scene}"),
     benchmark:
-        f"{RESULTS}/benchmarks/fit_collapse/{{scene}}.tsv"
+        layout.benchmark(RESULTS, "fit_collapse", "{scene}")
     conda:
         "../envs/yielding.yaml"
     params:
@@ -42,12 +42,12 @@ rule fit_collapse:
 
 rule fit_master_curve:
     input:
-        flow=f"{RESULTS}/flowcurves/{{scene}}.parquet",
-        t0=f"{RESULTS}/fits/{{scene}}/T0.parquet",
+        flow=layout.flowcurve(RESULTS, "{scene}"),
+        t0=layout.fit(RESULTS, "{scene}", "T0"),
     output:
-        f"{RESULTS}/fits/{{scene}}/master_curve.parquet",
+        layout.fit(RESULTS, "{scene}", "master_curve"),
     log:
-        f"{RESULTS}/logs/fit_master_curve/{{scene}}.log",
+        layout.log(RESULTS, "fit_master_curve", "{scene}"),
     conda:
         "../envs/yielding.yaml"
     params:
@@ -59,12 +59,12 @@ rule fit_master_curve:
 
 rule fit_johnson_samwer:
     input:
-        flow=f"{RESULTS}/flowcurves/{{scene}}.parquet",
-        t0=f"{RESULTS}/fits/{{scene}}/T0.parquet",
+        flow=layout.flowcurve(RESULTS, "{scene}"),
+        t0=layout.fit(RESULTS, "{scene}", "T0"),
     output:
-        f"{RESULTS}/fits/{{scene}}/johnson_samwer.parquet",
+        layout.fit(RESULTS, "{scene}", "johnson_samwer"),
     log:
-        f"{RESULTS}/logs/fit_johnson_samwer/{{scene}}.log",
+        layout.log(RESULTS, "fit_johnson_samwer", "{scene}"),
     conda:
         "../envs/yielding.yaml"
     params:

@@ -5,13 +5,33 @@
 # that its transforms round alike in every job, rerun or resumed.
 rule fftw_wisdom:
     output:
-        f"{RESULTS}/fftw/L={{L}}.wisdom",
+        layout.wisdom(RESULTS, "{L}"),
     log:
-        f"{RESULTS}/logs/fftw_wisdom/L={{L}}.log",
+        layout.log(RESULTS, "fftw_wisdom", "L={L}"),
     conda:
         "../envs/yielding.yaml"
     shell:
         "python -m yielding fftw-wisdom {wildcards.L} --out {output} 2> {log}"
+
+
+# The same for a scene's `threads` > 1: FFTW's wisdom plans only the thread count it was
+# measured at (yielding.layout.wisdom names its file).
+rule fftw_wisdom_threads:
+    output:
+        layout.wisdom(RESULTS, "{L}", "{threads}"),
+    log:
+        layout.log(RESULTS, "fftw_wisdom", "L={L}_threads={threads}"),
+    wildcard_constraints:
+        L=r"\d+",
+        threads=r"\d+",
+    conda:
+        "../envs/yielding.yaml"
+    threads: lambda w: int(w.threads)
+    shell:
+        "python -m yielding fftw-wisdom {wildcards.L} --threads {wildcards.threads} --out {output} 2> {log}"
+
+
+ruleorder: fftw_wisdom_threads > fftw_wisdom
 
 
 rule simulate:
@@ -19,18 +39,28 @@ rule simulate:
         # a chained point starts from the state its predecessor ended in; FFT models' plans
         unpack(point_inputs),
     output:
-        point=f"{RESULTS}/points/{{scene}}/T={{T}}/{{drive}}={{value}}.parquet",
-        state=f"{RESULTS}/states/{{scene}}/T={{T}}/{{drive}}={{value}}.npz",
+        point=layout.point(RESULTS, "{scene}", "{T}", "{drive}", "{value}"),
+        state=layout.state(RESULTS, "{scene}", "{T}", "{drive}", "{value}"),
     log:
-        f"{RESULTS}/logs/simulate/{{scene}}/T={{T}}/{{drive}}={{value}}.log",
+        layout.log(
+            RESULTS,
+            "simulate",
+            layout.point_stem("{scene}", "{T}", "{drive}", "{value}"),
+        ),
     benchmark:
-        f"{RESULTS}/benchmarks/simulate/{{scene}}/T={{T}}/{{drive}}={{value}}.tsv"
+        layout.benchmark(
+            RESULTS,
+            "simulate",
+            layout.point_stem("{scene}", "{T}", "{drive}", "{value}"),
+        )
     # On a cluster a scene's points (a chain's go together) are batched, --group-components
     # of them to a job (workflow/profiles/slurm); a local run ignores groups.
     group:
         "points_{scene}"
     conda:
         "../envs/yielding.yaml"
+    # the scene's FFTW threads (1 by default); SLURM's cpus_per_task follows
+    threads: lambda w: WITH_STUDY["scenes"][w.scene].get("threads", 1)
     resources:
         # minutes: 3 times the wall time predicted from the run in runtime_from, or twice the
         # model's bound (yielding.cost.runtime_minutes)
@@ -47,7 +77,7 @@ rule simulate:
             f"--fftw-wisdom {input.wisdom}" if "wisdom" in input.keys() else ""
         ),
         # not an output: it must outlive a killed job, and the job removes it when done
-        checkpoint=f"{RESULTS}/checkpoints/{{scene}}/T={{T}}/{{drive}}={{value}}.npz",
+        checkpoint=layout.checkpoint(RESULTS, "{scene}", "{T}", "{drive}", "{value}"),
         every=config["checkpoint_seconds"],
     shell:
         "python -m yielding simulate {params.model} {params.args} {params.state_in} {params.wisdom}"
@@ -58,9 +88,9 @@ rule simulate:
 
 rule trajectory:
     output:
-        f"{RESULTS}/trajectories/{{fig}}/gdot={{value}}.parquet",
+        layout.trajectory(RESULTS, "{fig}", "{value}"),
     log:
-        f"{RESULTS}/logs/trajectory/{{fig}}/gdot={{value}}.log",
+        layout.log(RESULTS, "trajectory", "{fig}/gdot={value}"),
     conda:
         "../envs/yielding.yaml"
     params:

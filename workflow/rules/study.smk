@@ -6,15 +6,15 @@ rule study:
     input:
         lambda w: [row[k] for row in study_rows() for k in ("flow", "t0", "collapse")],
     output:
-        table=f"{RESULTS}/study/accuracy.parquet",
-        markdown=f"{RESULTS}/study/accuracy.md",
+        table=layout.study(RESULTS, "accuracy.parquet"),
+        markdown=layout.study(RESULTS, "accuracy.md"),
         figures=[
-            f"{RESULTS}/study/{base}.{ext}"
+            layout.study(RESULTS, f"{base}.{ext}")
             for base in config["study"]
             for ext in ("pdf", "png", "parquet")
         ],
     log:
-        f"{RESULTS}/logs/study.log",
+        layout.log(RESULTS, "study", "study"),
     conda:
         "../envs/yielding.yaml"
     params:

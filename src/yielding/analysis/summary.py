@@ -1,13 +1,18 @@
 """The results summary: every scene's fitted sigma_c, beta, psi and 1/alpha against the theory
 and the paper, and the constants of the master-curve and Johnson-Samwer fits."""
 
+import math
+
 import numpy as np
 import pandas as pd
 
 from ..samples import spread
+from . import verdict
 
-Z_MAX = 2.0  # theory lies inside our uncertainty when |fit - theory| <= Z_MAX standard errors (95 %)
-D2_MAX = 6.18  # the same for (psi, 1/alpha) together: 95 % region of a 2-dimensional normal law
+Z_MAX = 2.0  # theory lies inside our uncertainty when |fit - theory| <= Z_MAX standard errors (95.45 %)
+# the same for (psi, 1/alpha) together: d2 <= D2_MAX, the region of a 2-dimensional normal law of the same
+# probability P = erf(Z_MAX / sqrt 2), the chi2 (2 dof) quantile -2 ln(1 - P) (6.18 for Z_MAX = 2)
+D2_MAX = -2.0 * math.log(math.erfc(Z_MAX / math.sqrt(2.0)))
 JS_FORMS = {"js_log": ("Johnson-Samwer, log form", ["C0", "C", "C_prime"]),
             "js_regularised": ("Johnson-Samwer, regularised", ["C", "C_prime", "kappa"])}  # fmt: skip
 NAMES = {"C0": "C0", "C": "C", "C_prime": "C'", "kappa": "kappa"}
@@ -59,7 +64,7 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
         if t0 is not None:
             row.update(sigma_c_T0=t0["sigma_c"], sigma_c_T0_err=t0["sigma_c_boot_err"], beta_T0=t0["beta"],
                        beta_T0_err=t0["beta_boot_err"], T0_chi2_dof=t0["chi2_dof"],
-                       T0_n_points=t0["n_points"])  # fmt: skip
+                       T0_n_points=t0["n_points"], T0_shape=t0.get("shape", "power_law"))  # fmt: skip
             row.update(spread(fits, scene))
             samples = row["beta_spread"] if np.isfinite(row["beta_spread"]) else 0.0
             row.update(beta_T0_z=pull(t0["beta"], np.hypot(t0["beta_boot_err"], samples), beta_th))
@@ -82,7 +87,7 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
     if "theory_d2" in table:
         table["psi_inv_alpha_consistent"] = table["theory_d2"] <= D2_MAX
         table["psi_inv_alpha_consistent_window"] = table["theory_d2_window"] <= D2_MAX
-    return table
+    return verdict.scene_criteria(table)
 
 
 def constants(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
@@ -106,12 +111,15 @@ def constants(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
-def summary_table(fits: pd.DataFrame, theory: dict) -> dict[str, pd.DataFrame]:
-    """{"exponents": :func:`exponents`, "constants": :func:`constants`}"""
-    return {"exponents": exponents(fits, theory), "constants": constants(fits, theory)}
+def summary_table(fits: pd.DataFrame, theory: dict, figures: dict | None = None) -> dict[str, pd.DataFrame]:
+    """{"exponents": :func:`exponents` with the verdict's criteria, "constants": :func:`constants`,
+    "figures": each paper figure's verdict (:func:`yielding.analysis.verdict.figure_verdicts`)}"""
+    table = exponents(fits, theory)
+    return {"exponents": table, "constants": constants(fits, theory),
+            "figures": verdict.figure_verdicts(table, figures or {})}  # fmt: skip
 
 
-def _pm(value, err, digits: int = 3) -> str:
+def plus_minus(value, err, digits: int = 3) -> str:
     if not np.isfinite(value):
         return ""
     return f"{value:.{digits}g} ± {err:.2g}" if np.isfinite(err) else f"{value:.{digits}g}"
@@ -151,7 +159,7 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
     nan = pd.Series(np.nan, index=e.index)
 
     def pm(key, digits=3):
-        return [_pm(v, d, digits) for v, d in zip(e.get(key, nan), e.get(f"{key}_err", nan), strict=True)]
+        return [plus_minus(v, d, digits) for v, d in zip(e.get(key, nan), e.get(f"{key}_err", nan), strict=True)]
 
     def pm_window(key):
         return [text + (f" (window ± {w:.2g})" if np.isfinite(w) and text else "")
@@ -176,8 +184,16 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         "1/alpha fits theory": _verdict(e, "inv_alpha"),
         "(psi, 1/alpha) fits theory": _joint_verdict(e),
     })  # fmt: skip
-    lines = [
-        "# Summary: fitted exponents against the theory",
+    lines = ["# Summary: fitted exponents against the theory", ""]
+    f = tables.get("figures", pd.DataFrame())
+    if len(f):
+        intro = "Each paper figure's verdict from its scenes' three criteria (below): reproduced when all hold, "
+        intro += "not reproduced when none does, partly otherwise."
+        lines += ["## Verdicts", "", intro, "", verdict.verdict_markdown(f), ""]
+    if len(e) and "T0_ok" in e:
+        lines += ["## The criteria of each scene", "", verdict.criteria_text(), "", verdict.criteria_markdown(e), ""]
+    lines += [
+        "## Exponents",
         "",
         "Uncertainties are one standard error (bootstrap: half the central 68 % range). The T = 0 fit is",
         "`gdot = A (sigma - sigma_c)^beta`; the collapse fit is the free (psi, 1/alpha, sigma_c) of the",
@@ -185,7 +201,7 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         "error bars; in brackets, S at the theory's exponents). Theory fits when it lies within",
         f"{Z_MAX:g} standard errors, z = (fit - theory) / error (for the T = 0 beta of a scene with",
         "disorder samples, the error and their spread added in quadrature); (psi, 1/alpha) together when the",
-        f"squared Mahalanobis distance d2 (bootstrap errors and correlation) is at most {D2_MAX:g} (95 %),",
+        f"squared Mahalanobis distance d2 (bootstrap errors and correlation) is at most {D2_MAX:.3g} (95.45 %),",
         "and again with the window's systematic errors added: how far the free fit moves when one edge",
         "of its window (the highest or lowest T, the top or bottom quarter of the imposed values) is left",
         "out, beyond what the smaller data set explains (in brackets after psi and 1/alpha). The theory's",
@@ -216,7 +232,7 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
             keys = [k for k in ("C0", "C", "C_prime", "kappa") if k in r and np.isfinite(r[k])]
             rows.append({
                 "scene": r["scene"], "form": r["form"],
-                "constants": ", ".join(f"{NAMES[k]} = {_pm(r[k], r[f'{k}_err'])}" for k in keys)
+                "constants": ", ".join(f"{NAMES[k]} = {plus_minus(r[k], r[f'{k}_err'])}" for k in keys)
                 + (" (at a bound)" if r["at_bound"] else ""),
                 "paper": ", ".join(f"{NAMES[k]} = {r[f'paper_{k}']:.4g}" for k in keys
                                    if np.isfinite(r.get(f"paper_{k}", np.nan))),

@@ -15,5 +15,7 @@ group-components:
   points_{scene}: 16
 # The plugin runs a batch's points one after another, so a batch must ask for one point's
 # CPUs and memory and the sum of its points' runtimes: cores is the width Snakemake packs a
-# batch into, and must equal the simulate rule's threads (1).
+# batch into, and must equal the simulate rule's threads, a scene's `threads` (1 by default;
+# a job's cpus_per_task is its threads). For scenes with `threads: N`, pass --cores N (run
+# such scenes in a config of their own, apart from the one-thread ones).
 cores: 1

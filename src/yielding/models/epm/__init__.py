@@ -66,8 +66,6 @@ from .activation import CUT, stretch_scratch
 from .loop import RUN_MIN, Counters, _Arrays, _Model, _run
 from .release import WHEEL
 
-EVENTS = ("instantaneous", "finite")
-INTEGRATORS = ("auto", "fixed", "event")
 DRIVE = "gdot"
 USES_FFT = True  # its jobs plan FFTs from the workflow's wisdom (rule fftw_wisdom)
 OBSERVABLE = "sigma"

@@ -1,0 +1,97 @@
+"""The package's modules import downward only: no circle, at module level or in a function.
+
+A circle kept from failing by an import inside a function is still a circle: the modules in it
+cannot be understood, tested or moved apart. The graph is read from the sources with ``ast``
+(every ``import`` and ``from ... import``, relative ones resolved, wherever they stand).
+"""
+
+import ast
+from pathlib import Path
+
+import yielding
+
+PACKAGE = Path(yielding.__file__).parent
+
+
+def module_name(path: Path, root: Path) -> str:
+    parts = path.relative_to(root.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def imports_of(path: Path, root: Path, modules: set[str]) -> set[str]:
+    """The modules of ``modules`` that ``path`` imports: ``from X import y`` counts X.y where that
+    is a module, else X; a name in a module counts the module."""
+    name = module_name(path, root)
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            targets = [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")[: len(package.split(".")) - (node.level - 1)]
+                base = ".".join([*anchor, *([base] if base else [])])
+            targets = [f"{base}.{a.name}" if f"{base}.{a.name}" in modules else base for a in node.names]
+        else:
+            continue
+        for target in targets:
+            while target and target not in modules:
+                target = target.rpartition(".")[0]
+            if target and target != name:
+                found.add(target)
+    return found
+
+
+def import_graph(root: Path = PACKAGE) -> dict[str, set[str]]:
+    files = sorted(root.rglob("*.py"))
+    modules = {module_name(f, root) for f in files}
+    return {module_name(f, root): imports_of(f, root, modules) for f in files}
+
+
+def circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected parts of ``graph`` of more than one module (Tarjan), each sorted."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+
+    def visit(node):
+        index[node] = low[node] = len(index)
+        stack.append(node)
+        on.add(node)
+        for nxt in sorted(graph.get(node, ())):
+            if nxt not in index:
+                visit(nxt)
+                low[node] = min(low[node], low[nxt])
+            elif nxt in on:
+                low[node] = min(low[node], index[nxt])
+        if low[node] == index[node]:
+            part = []
+            while not part or part[-1] != node:
+                part.append(stack.pop())
+                on.discard(part[-1])
+            if len(part) > 1:
+                out.append(sorted(part))
+
+    for node in sorted(graph):
+        if node not in index:
+            visit(node)
+    return sorted(out)
+
+
+def test_the_finder_finds_a_circle_kept_in_a_function(tmp_path):
+    """One module importing another at module level and the other the first inside a function:
+    a circle; a parent package importing its submodule, and the submodule a sibling, are not."""
+    pkg = tmp_path / "pkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("from .sub import b\n")
+    (pkg / "sub" / "__init__.py").write_text("")
+    (pkg / "a.py").write_text("from .sub.b import g\n")
+    (pkg / "sub" / "b.py").write_text("from . import c\n\n\ndef g():\n    from ..a import f\n")
+    (pkg / "sub" / "c.py").write_text("import pkg.sub\n")
+    assert circles(import_graph(pkg)) == [["pkg.a", "pkg.sub.b"]]
+    (pkg / "sub" / "b.py").write_text("from . import c\n")
+    assert circles(import_graph(pkg)) == []
+
+
+def test_the_package_imports_downward_only():
+    found = circles(import_graph())
+    assert not found, "import circles: " + "; ".join(" <-> ".join(part) for part in found)
