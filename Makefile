@@ -28,11 +28,13 @@ test-slurm: $(STAMP)
 	tests/slurm/run.sh
 
 # The docs site in site/: the config reference from the schema, the results page from results/
-# (a placeholder before the first run), then mkdocs, warning-free.
+# (a placeholder before the first run), the measurements page from reference/ and results/'s
+# benchmark tables, then mkdocs, warning-free.
 docs: $(STAMP)
 	cp config/README.md docs/config.md
 	if [ -f results/summary.parquet ]; then yielding report results --out docs/results.md; \
 	else printf '# Results of the run\n\nNo run yet: `make reproduce`, then `make docs`.\n' > docs/results.md; fi
+	yielding measurements --results results --out docs/measurements.md
 	NO_MKDOCS_2_WARNING=1 mkdocs build --strict --quiet
 
 lint: $(STAMP)
@@ -50,4 +52,4 @@ bench: $(STAMP)
 	python benchmarks/bench_pt.py
 
 clean:
-	rm -rf results .snakemake site docs/config.md docs/results.md
+	rm -rf results .snakemake site docs/config.md docs/results.md docs/measurements.md docs/measurements docs/results_figures

@@ -40,11 +40,13 @@ import pandas as pd
 import yaml
 
 from yielding.config import accuracy, model_defaults
-from yielding.io import write_parquet
 from yielding.models import epm
 from yielding.models.epm import activation, release
+from yielding.provenance import write_table
 from yielding.sources import njit
 from yielding.steady import run_to_steady_state
+
+DEPENDS = ("epm",)  # the sources its table depends on (yielding.provenance)
 
 DEFAULTS = model_defaults("epm")
 SCENES = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
@@ -253,23 +255,23 @@ def main():
     ap.add_argument("--dt", type=float, default=SCENE_DT, help="time step of the speed-up runs (the scenes')")
     ap.add_argument("--rel-err", type=float, default=3e-3, help="steady-state accuracy of the speed-up runs")
     ap.add_argument("--temperatures", type=float, nargs="+", default=[0.0, 0.001, 0.01], help="of the speed-up runs")
-    ap.add_argument("--out", default="results/benchmarks/bench_epm")
+    ap.add_argument("--out", default="results/benchmarks/bench_epm", help="PREFIX_{fixed_step,speedup,...}.parquet")
     ap.add_argument("--crossover", action="store_true", help="only the real-space / FFT crossover, at L = 64 to 512")
     ap.add_argument("--parts", action="store_true", help="only the T = 0 fixed step against its parts")
     args = ap.parse_args()
-    if args.parts:
-        print(pd.DataFrame([parts_row(L) for L in args.sizes]).to_markdown(index=False, floatfmt=".3g"))
-        return
-    if args.crossover:
-        print(pd.DataFrame([crossover_row(L) for L in (64, 128, 256, 512)]).to_markdown(index=False, floatfmt=".3g"))
+    if args.parts or args.crossover:
+        rows = [parts_row(L) for L in args.sizes] if args.parts else [crossover_row(L) for L in (64, 128, 256, 512)]
+        table = pd.DataFrame(rows)
+        print(table.to_markdown(index=False, floatfmt=".3g"))
+        write_table(table, f"{args.out}_{'parts' if args.parts else 'crossover'}.parquet", depends=DEPENDS)
         return
     fixed = pd.DataFrame([fixed_step_row(L, T) for L in args.sizes for T in (0.0, 0.01)])
     print(fixed.to_markdown(index=False, floatfmt=".3g"))
     print()
     speed = pd.DataFrame(speedup_rows(args.L, args.rates, args.temperatures, args.rel_err, args.dt))
     print(speed.to_markdown(index=False, floatfmt=".3g"))
-    write_parquet(fixed, f"{args.out}_fixed_step.parquet")
-    write_parquet(speed, f"{args.out}_speedup.parquet")
+    write_table(fixed, f"{args.out}_fixed_step.parquet", depends=DEPENDS)
+    write_table(speed, f"{args.out}_speedup.parquet", depends=DEPENDS)
 
 
 if __name__ == "__main__":

@@ -17,8 +17,10 @@ import pandas as pd
 
 from yielding.config import model_defaults
 from yielding.eshelby import eshelby_kernel
-from yielding.io import write_parquet
 from yielding.models import hamiltonian as hm
+from yielding.provenance import write_table
+
+DEPENDS = ("hamiltonian",)  # the sources its table depends on (yielding.provenance)
 
 
 def per_call(f, seconds: float) -> float:
@@ -73,7 +75,7 @@ def main():
                 rows.append({"potential": potential, "L": L, "T": T, **measure(params, T, 0.7, args.seconds)})
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".3g"))
-    write_parquet(table, args.out)
+    write_table(table, args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

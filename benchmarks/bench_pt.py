@@ -20,10 +20,12 @@ import numpy as np
 import pandas as pd
 
 from yielding.config import model_defaults
-from yielding.io import write_parquet
 from yielding.models.pt import PTSystem, minus_dV
 from yielding.noise import sample_stable
+from yielding.provenance import write_table
 from yielding.sources import njit
+
+DEPENDS = ("pt",)  # the sources its table depends on (yielding.provenance)
 
 
 @njit(cache=True)
@@ -105,7 +107,7 @@ def main():
     base = table[(table["T"] == 0) & (table["a"] == 0)].set_index("potential")["kernel_ns"]
     table["kernel_over_deterministic"] = table["kernel_ns"] / table["potential"].map(base)
     print(table.to_markdown(index=False, floatfmt=".3g"))
-    write_parquet(table, args.out)
+    write_table(table, args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

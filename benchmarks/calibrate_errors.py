@@ -15,8 +15,10 @@ import pandas as pd
 
 from yielding.calibration import calibrate
 from yielding.cli import parse_point
-from yielding.io import write_parquet
 from yielding.models import MODELS
+from yielding.provenance import write_table
+
+DEPENDS = ("pt", "epm", "hamiltonian", "calibration")  # the sources its table depends on (yielding.provenance)
 
 PT = "potential=cuspy integrator=exact dt=0.05 dt_rate_exponent=0.3333333333333333 t_max=1e10"  # the default scene
 POINTS = {
@@ -55,7 +57,7 @@ def main():
     shown = ["point", "replicas", "ratio", "ratio_low", "ratio_high", "chi2_dof", "mean", "median_err",
              "median_n_eff", "median_t_sim", "cpu_s"]  # fmt: skip
     print(table[shown].to_markdown(index=False, floatfmt=".4g"))
-    write_parquet(table, args.out)
+    write_table(table, args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

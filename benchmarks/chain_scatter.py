@@ -22,8 +22,10 @@ import numpy as np
 import pandas as pd
 
 from yielding.calibration import difference_pulls, null_ratios, pull_ratio
-from yielding.io import write_parquet
 from yielding.models import MODELS
+from yielding.provenance import write_table
+
+DEPENDS = ("calibration",)  # the sources its table depends on (yielding.provenance)
 
 
 def curve(points: pd.DataFrame, min_snr: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -76,7 +78,7 @@ def main():
         rows.append(row | pulls(everything, args.orders, band=True))
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".3g"))
-    write_parquet(table, args.out)
+    write_table(table, args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

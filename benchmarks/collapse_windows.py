@@ -24,7 +24,9 @@ import pandas as pd
 
 from yielding.analysis.collapse_fit import fit_collapse, held_at, select
 from yielding.analysis.summary import D2_MAX, d2
-from yielding.io import write_parquet
+from yielding.provenance import write_table
+
+DEPENDS = ("epm", "analysis.collapse_fit", "analysis.summary")  # its table's sources (yielding.provenance)
 
 
 def windows(flow: pd.DataFrame, fit_T0: pd.Series | None, theory: tuple[float, float], n_boot: int,
@@ -64,7 +66,8 @@ def main():
                  for row in windows(pd.read_parquet(path), fit_T0, theory, args.bootstrap, args.gdot_max)]  # fmt: skip
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".4g"))
-    write_parquet(table, args.out or args.flowcurves[0].parent.parent / "benchmarks" / "collapse_windows.parquet")
+    out = args.out or args.flowcurves[0].parent.parent / "benchmarks" / "collapse_windows.parquet"
+    write_table(table, out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

@@ -14,9 +14,11 @@ from concurrent.futures import ProcessPoolExecutor
 import pandas as pd
 
 from yielding.config import accuracy, model_defaults
-from yielding.io import write_parquet
 from yielding.models import epm
+from yielding.provenance import write_table
 from yielding.steady import run_to_steady_state
+
+DEPENDS = ("epm", "steady")  # the sources its table depends on (yielding.provenance)
 
 CASES = [("finite", dt) for dt in (0.1, 0.05, 0.025, 0.0125)]
 
@@ -44,7 +46,7 @@ def main():
     with ProcessPoolExecutor(args.jobs) as pool:
         table = pd.DataFrame(pool.map(run, tasks))
     print(table.to_markdown(index=False, floatfmt=".5g"))
-    write_parquet(table, args.out)
+    write_table(table, args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

@@ -24,9 +24,11 @@ import pandas as pd
 
 from yielding.analysis.fits import fit_t0
 from yielding.config import accuracy, model_defaults
-from yielding.io import write_parquet
 from yielding.models import epm
+from yielding.provenance import write_table
 from yielding.steady import run_to_steady_state
+
+DEPENDS = ("epm", "steady", "analysis.fits")  # the sources its table depends on (yielding.provenance)
 
 PAPER_SIGMA_C = 0.8095
 
@@ -86,7 +88,7 @@ def main():
     with ProcessPoolExecutor(args.jobs) as pool:
         table = (dt_study if args.study == "dt" else size_study)(args, pool)
     print(table.to_markdown(index=False, floatfmt=".5g"))
-    write_parquet(table, args.out or f"results/benchmarks/epm_instantaneous_{args.study}.parquet")
+    write_table(table, args.out or f"results/benchmarks/epm_instantaneous_{args.study}.parquet", depends=DEPENDS)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,9 @@ import pandas as pd
 
 from yielding.config import model_defaults
 from yielding.models import epm
+from yielding.provenance import write_table
+
+DEPENDS = ("epm",)  # the sources its table depends on (yielding.provenance)
 
 
 def run(task):
@@ -31,6 +34,7 @@ def main():
     ap.add_argument("--strain", type=float, default=30.0)
     ap.add_argument("--replicas", type=int, default=16)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", default="results/benchmarks/epm_relaxation.parquet")
     args = ap.parse_args()
     tasks = [(args.L, args.T, args.gdot, args.strain, seed) for seed in range(1, args.replicas + 1)]
     with ProcessPoolExecutor(args.jobs) as pool:
@@ -48,6 +52,7 @@ def main():
     print(f"L = {args.L}, T = {args.T:g}, gdot = {args.gdot:g}, {args.replicas} replicas; burn-in strain "
           f"{epm.BURN_IN_STRAIN:g}")  # fmt: skip
     print(table.to_markdown(index=False, floatfmt=".5g"))
+    write_table(table.assign(L=args.L, T=args.T, gdot=args.gdot, replicas=args.replicas), args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

@@ -11,14 +11,15 @@ actual one, for the points' own wall time and for the jobs (start-up included).
 """
 
 import argparse
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from yielding.cli import _read_config
 from yielding.cost import job_overhead, load_records, predict
+from yielding.provenance import write_table
 
+DEPENDS = ("cost",)  # the sources its table depends on (yielding.provenance)
 FACTOR = 1.5
 
 
@@ -44,11 +45,12 @@ def main() -> None:
     parser.add_argument("config")
     parser.add_argument("--actual", required=True, help="the results folder of the run whose points are predicted")
     parser.add_argument("--records", default="", help="another run's results folder to predict from")
+    parser.add_argument("--out", default="results/benchmarks/estimate_check.parquet", help="the points' table")
     args = parser.parse_args()
     config = _read_config(args.config)
-    actual = load_records(Path(args.actual) / "points")
+    actual = load_records(args.actual)
     if args.records:
-        pred = predict(config, load_records(Path(args.records) / "points"))
+        pred = predict(config, load_records(args.records))
         overhead = job_overhead(args.records)
     else:
         pred = held_out(config, actual)
@@ -67,6 +69,8 @@ def main() -> None:
           f"predicted/actual total {joined['seconds'].sum() / joined['wall_s'].sum():.3f} (points), "
           f"{jobs_pred / jobs_actual:.3f} (jobs, start-up {overhead:.2g} s a job); "
           f"median ratio {np.median(joined['ratio']):.3f}")  # fmt: skip
+    columns = [*key, "seconds", "wall_s", "ratio", "within"]
+    write_table(joined[columns].assign(overhead_s=overhead), args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

@@ -38,8 +38,10 @@ from yielding.analysis.fits import fit_t0
 from yielding.analysis.flowcurve import flow_curve
 from yielding.calibration import scatter_ratio
 from yielding.config import accuracy, model_defaults
-from yielding.io import write_parquet
+from yielding.provenance import write_table
 from yielding.simulate import simulate_point
+
+DEPENDS = ("simulate", "analysis.flowcurve", "analysis.fits", "analysis.collapse_fit")  # and the scene's model
 
 
 class Scene(NamedTuple):
@@ -149,7 +151,7 @@ def main() -> None:
     columns = ["drive", "ratio", "ratio_low", "ratio_high", "chi2_dof", "mean", "scatter"]
     print(point_scatter(table, SCENES[args.scene].rates)[columns].to_markdown(index=False, floatfmt=".3g"))
     if args.out:
-        write_parquet(table, args.out)
+        write_table(table, args.out, depends=(SCENES[args.scene].model, *DEPENDS))
 
 
 if __name__ == "__main__":

@@ -17,7 +17,10 @@ import pandas as pd
 from yielding.cli import parse_point
 from yielding.config import model_defaults
 from yielding.models import MODELS
+from yielding.provenance import write_table
 from yielding.steady import estimate
+
+DEPENDS = ("steady",)  # the sources its table depends on (yielding.provenance), with the point's model
 
 
 def stream(model: str, assignments: list[str], time: float) -> tuple[np.ndarray, float]:
@@ -55,12 +58,15 @@ def main():
     ap.add_argument("assignments", nargs="*", help="key=value of the point, as for yielding simulate")
     ap.add_argument("--time", type=float, required=True, help="model time recorded after the burn-in")
     ap.add_argument("--segment", type=float, required=True, help="model time of a segment (what a run keeps)")
+    ap.add_argument("--out", default="results/benchmarks/long_memory.parquet")
     args = ap.parse_args()
     y, sample_time = stream(args.model, args.assignments, args.time)
     table = block_taus(y).assign(block_time=lambda d: d["block"] * sample_time)
     print(table.to_markdown(index=False, floatfmt=".3g"))
     n, ratio = segment_ratio(y, int(round(args.segment / sample_time)))
     print(f"\n{n} segments of {args.segment:g}: scatter of their means / median stated error = {ratio:.2f}")
+    table = table.assign(point=" ".join([args.model, *args.assignments]), segments=n, segment_ratio=ratio)
+    write_table(table, args.out, depends=(args.model, *DEPENDS))
 
 
 if __name__ == "__main__":

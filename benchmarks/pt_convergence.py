@@ -20,8 +20,10 @@ import pandas as pd
 from yielding.config import accuracy, model_defaults
 from yielding.models.pt import PTSystem
 from yielding.noise import point_rng
+from yielding.provenance import write_table
 from yielding.steady import run_to_steady_state
 
+DEPENDS = ("pt", "steady")  # the sources its table depends on (yielding.provenance)
 DTS = [0.005, 0.01, 0.02, 0.05]
 EPSS = [1e-3, 1e-6, 1e-9, 1e-12]
 POINTS = [("cuspy", 0.0, 1e-2), ("cuspy", 3e-3, 1e-2), ("cuspy", 3e-3, 1e-3), ("smooth", 3e-3, 1e-2)]
@@ -73,9 +75,7 @@ def main():
                              "cpu_s": r["cpu_s"]})  # fmt: skip
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".4g"))
-    from yielding.io import write_parquet
-
-    write_parquet(table, args.out)
+    write_table(table, args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

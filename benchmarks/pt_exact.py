@@ -23,8 +23,10 @@ import pandas as pd
 
 from yielding.config import accuracy, model_defaults
 from yielding.models import pt
+from yielding.provenance import write_table
 from yielding.steady import run_to_steady_state
 
+DEPENDS = ("pt", "steady")  # the sources its table depends on (yielding.provenance)
 EULER = {"integrator": "euler", "dt": 0.01, "dt_rate_exponent": 0.0}
 EXACT = {"integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3}
 EULER_PROBE = 2.0e5  # simulated time over which the Euler code is timed
@@ -86,6 +88,7 @@ def main():
     ap.add_argument("--a", type=float, default=1.0)
     ap.add_argument("--dt", type=float, nargs="+", default=[0.1, 0.3, 1.0, 3.0], help="--study dt: fixed steps")
     ap.add_argument("--euler", action="store_true", help="--study dt: also Euler and the exact stepper at 0.01")
+    ap.add_argument("--out", default=None, help="default: results/benchmarks/pt_exact_STUDY.parquet")
     args = ap.parse_args()
     if args.study == "cost":
         args.gdot = args.gdot or [1e-3, 1e-4, 1e-5]
@@ -94,6 +97,7 @@ def main():
         args.gdot = args.gdot or [1e-3]
         table = dt_study(args)
     print(table.to_markdown(index=False, floatfmt=".4g"))
+    write_table(table, args.out or f"results/benchmarks/pt_exact_{args.study}.parquet", depends=DEPENDS)
 
 
 if __name__ == "__main__":

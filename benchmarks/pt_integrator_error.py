@@ -18,7 +18,9 @@ import pandas as pd
 from yielding.config import model_defaults
 from yielding.models.pt import PTSystem
 from yielding.noise import sample_stable
+from yielding.provenance import write_table
 
+DEPENDS = ("pt", "noise")  # the sources its table depends on (yielding.provenance)
 BATCHES = 20
 
 
@@ -47,6 +49,7 @@ def main():
     ap.add_argument("--t", type=float, default=4e4, help="simulated time of each run")
     ap.add_argument("--fine-dt", type=float, default=0.0025)
     ap.add_argument("--dt", type=float, nargs="+", default=[0.01, 0.02, 0.04, 0.1])
+    ap.add_argument("--out", default="results/benchmarks/pt_integrator_error.parquet")
     args = ap.parse_args()
     params = model_defaults("pt") | {"potential": args.potential, "noise_law": "stable"}
     ms = [round(dt / args.fine_dt) for dt in args.dt]
@@ -60,7 +63,9 @@ def main():
         rows.append({"potential": args.potential, "gdot": args.gdot, "dt": m * args.fine_dt,
                      "sigma_fine": fine.mean(), "shift": diff.mean(),
                      "shift_err": diff.std(ddof=1) / np.sqrt(BATCHES)})  # fmt: skip
-    print(pd.DataFrame(rows).to_markdown(index=False, floatfmt=".5g"))
+    table = pd.DataFrame(rows)
+    print(table.to_markdown(index=False, floatfmt=".5g"))
+    write_table(table, args.out, depends=DEPENDS)
 
 
 if __name__ == "__main__":

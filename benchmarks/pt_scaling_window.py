@@ -8,7 +8,7 @@ b gdot + <V'(x)>: what is left is the mean pinning force), and the T = 0 fit's s
 beta over them (the pipeline's fit, range rule included), against the theory's beta.
 
     python benchmarks/pt_scaling_window.py [--potential cuspy] [--a 1 3 10] [--k0 0.5]
-        [--gdot 1e-3 3e-3 1e-2 3e-2 1e-1] [--dt 0.01] [--noise-law stable] [--exact]
+        [--gdot 1e-3 3e-3 1e-2 3e-2 1e-1] [--dt 0.01] [--noise-law stable [eta_h]] [--exact]
         [--rel-err 1e-3] [--t-max 1e7] [--jobs 2]
 
 --exact runs the cuspy potential with the default scene's exact steps (dt = 0.05 gdot^(-1/3)).
@@ -24,8 +24,10 @@ from yielding.analysis.fits import fit_t0
 from yielding.config import accuracy, model_defaults
 from yielding.errors import Refused
 from yielding.models import pt
+from yielding.provenance import write_table
 from yielding.steady import run_to_steady_state
 
+DEPENDS = ("pt", "steady", "analysis.fits")  # the sources its tables depend on (yielding.provenance)
 THEORY_BETA = {"cuspy": 1.5, "smooth": 2.0, "omega": 11 / 6}
 
 
@@ -37,7 +39,7 @@ def run(task):
         params |= {"integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3}
     cpu = time.process_time()
     res = run_to_steady_state(pt.make_system(params, 0.0, gdot, 1), accuracy(rel_err=rel_err, t_max=t_max))
-    return {"a": a, "k0": k0, "T": 0.0, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
+    return {"noise_law": law, "a": a, "k0": k0, "T": 0.0, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
             "sigma_minus_drift": res.mean - params["b"] * gdot, "observable": "sigma",
             "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
 
@@ -49,29 +51,33 @@ def main():
     ap.add_argument("--k0", type=float, nargs="+", default=[0.5])
     ap.add_argument("--gdot", type=float, nargs="+", default=[1e-3, 3e-3, 1e-2, 3e-2, 1e-1])
     ap.add_argument("--dt", type=float, default=0.01)
-    ap.add_argument("--noise-law", default="stable", choices=["stable", "eta_h"])
+    ap.add_argument("--noise-law", nargs="+", default=["stable"], choices=["stable", "eta_h"], help="one or both")
     ap.add_argument("--exact", action="store_true")
     ap.add_argument("--rel-err", type=float, default=1e-3)
     ap.add_argument("--t-max", type=float, default=1e7)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", default="results/benchmarks/pt_scaling_window", help="PREFIX_{points,fits}.parquet")
     args = ap.parse_args()
-    tasks = [(args.potential, a, k0, g, args.rel_err, args.t_max, args.dt, args.noise_law, args.exact)
-             for a in args.a for k0 in args.k0 for g in args.gdot]  # fmt: skip
+    tasks = [(args.potential, a, k0, g, args.rel_err, args.t_max, args.dt, law, args.exact)
+             for law in args.noise_law for a in args.a for k0 in args.k0 for g in args.gdot]  # fmt: skip
     with ProcessPoolExecutor(args.jobs) as pool:
         points = pd.DataFrame(pool.map(run, tasks))
     print(points.drop(columns=["T", "observable"]).to_markdown(index=False, floatfmt=".5g"))
     rows = []
-    for (a, k0), curve in points.groupby(["a", "k0"]):
+    for (law, a, k0), curve in points.groupby(["noise_law", "a", "k0"]):
         try:
             fit = fit_t0(curve, n_boot=100)
-            rows.append({"a": a, "k0": k0, "sigma_c": fit["sigma_c"], "beta": fit["beta"],
+            rows.append({"noise_law": law, "a": a, "k0": k0, "sigma_c": fit["sigma_c"], "beta": fit["beta"],
                          "beta_err": fit["beta_boot_err"], "theory_beta": THEORY_BETA[args.potential],
                          "points": f"{fit['n_points']}/{fit['n_candidates']}", "gdot_max": fit["gdot_max"],
                          "cpu_s": curve["cpu_s"].sum()})  # fmt: skip
         except Refused as err:
-            rows.append({"a": a, "k0": k0, "refused": str(err)})
+            rows.append({"noise_law": law, "a": a, "k0": k0, "refused": str(err)})
     print()
     print(pd.DataFrame(rows).to_markdown(index=False, floatfmt=".4g"))
+    setting = {"potential": args.potential, "exact": args.exact}
+    write_table(points.assign(**setting), f"{args.out}_points.parquet", depends=DEPENDS)
+    write_table(pd.DataFrame(rows).assign(**setting), f"{args.out}_fits.parquet", depends=DEPENDS)
 
 
 if __name__ == "__main__":

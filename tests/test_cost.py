@@ -9,6 +9,7 @@ import yaml
 
 from conftest import model_defaults
 from yielding import config as ycfg
+from yielding import layout
 from yielding.cli import main
 from yielding.cost import load_records, makespan, predict
 from yielding.io import write_parquet
@@ -103,9 +104,9 @@ def test_the_run_length_of_a_real_point_is_predicted_within_a_factor_2(tmp_path)
     params = model_defaults("pt") | PT
     for g in (0.01, 0.1):
         row, _ = simulate_point("pt", params, 0.003, g, 2, ycfg.accuracy(rel_err=0.02, min_eff=20))
-        write_parquet(pd.DataFrame([row | {"scene": "s"}]), tmp_path / "points" / "s" / f"{g}.parquet")
+        write_parquet(pd.DataFrame([row | {"scene": "s"}]), layout.point(tmp_path, "s", "0.003", "gdot", g))
     config = scene([0.003], [10**-1.5], rel_err=0.01, **PT) | {"figures": {}}
-    predicted = one(config, load_records(tmp_path / "points"))
+    predicted = one(config, load_records(tmp_path))
     row, _ = simulate_point("pt", params, 0.003, 10**-1.5, 2, ycfg.accuracy(rel_err=0.01, min_eff=20))
     assert predicted["basis"] == "record"
     assert 0.5 <= row["t_sim"] / predicted["t_sim"] <= 2.0
@@ -136,7 +137,7 @@ def test_another_machine_s_speed_is_the_ratio_of_its_kernels_times(tmp_path, mon
     monkeypatch.setenv("XDG_CACHE_HOME", str(cache))
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(config))
     row = recs.iloc[0].to_dict() | {"observable": "sigma", "sigma": 0.5, "steps": 1}
-    write_parquet(pd.DataFrame([row]), tmp_path / "run" / "points" / "s" / "p.parquet")
+    write_parquet(pd.DataFrame([row]), layout.point(tmp_path / "run", "s", "0", "gdot", "0.01"))
     estimate = ["estimate", str(tmp_path / "c.yaml"), "--results", str(tmp_path / "run"), "--cores", "1"]
     (tmp_path / "none").mkdir()
     assert main(["estimate", str(tmp_path / "c.yaml"), "--results", str(tmp_path / "none")]) == 0

@@ -414,7 +414,7 @@ def cmd_estimate(args) -> None:
     config = _read_config(args.config)
     if not Path(args.results).is_dir():
         raise cfg.ConfigError(f"--results {args.results}: no such folder (a run's results, with its points/)")
-    records = load_records(Path(args.results) / "points")
+    records = load_records(args.results)
     if args.study:
         from .study import estimate_inputs
     else:
@@ -523,6 +523,7 @@ def cmd_study(args) -> None:
 
     from . import study
     from .figures.accuracy import accuracy
+    from .provenance import write_table
 
     spec = args.spec
     for key in ("variants", "theory"):
@@ -539,7 +540,7 @@ def cmd_study(args) -> None:
     table = study.table(pd.DataFrame(rows), spec.get("exact_sigma_c"))
     table["paper_seconds"] = table["base"].map(paper_s)
     out = Path(args.out)
-    write_parquet(table, out)
+    write_table(table, out, depends=("pt", "hamiltonian", "epm", "study"))
     text = ["# The accuracy study", "", study.cheapest(table).to_markdown(index=False, floatfmt=".3g"), "",
             table.to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
     write_bytes("\n".join(text).encode(), out.with_suffix(".md"))

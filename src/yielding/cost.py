@@ -24,11 +24,13 @@ scene without records gets its model's bound (``estimated_seconds``), marked ``b
 import heapq
 import math
 import time
+from glob import glob
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from . import layout
 from .models import MODELS
 from .scenes import model_defaults, scene_points
 from .sources import cache_home
@@ -58,9 +60,9 @@ def thread_speedup(model: str, L: float, threads: float) -> float:
     return 1.0 / (1.0 - p + p / threads)
 
 
-def load_records(folder) -> pd.DataFrame:
-    """Every recorded point under ``folder`` (a run's ``points``), with its driving value as ``drive``."""
-    files = sorted(Path(folder).rglob("*.parquet"))
+def load_records(results) -> pd.DataFrame:
+    """Every recorded point of the run in ``results``, with its driving value as ``drive``."""
+    files = sorted(Path(p) for p in glob(layout.point(results, "*", "*", "*", "*")))
     if not files:
         return no_records()
     parts = []
@@ -192,11 +194,11 @@ def job_overhead(results) -> float:
     """Median seconds a recorded simulate job spent outside its point's own ``wall_s`` (process
     start, imports, compiled-code loads, FFT plans): Snakemake's benchmark files against the
     points' records in ``results``; 0 if there are none."""
-    results = Path(results)
     extra = []
-    for tsv in (results / "benchmarks" / "simulate").rglob("*.tsv"):
-        point = results / "points" / tsv.relative_to(results / "benchmarks" / "simulate").with_suffix(".parquet")
-        if point.exists():
+    for point in map(Path, glob(layout.point(results, "*", "*", "*", "*"))):
+        scene, T, value = point.parts[-3], point.parts[-2], point.parts[-1]
+        tsv = Path(layout.benchmark(results, "simulate", f"{scene}/{T}/{Path(value).stem}"))
+        if tsv.exists():
             job = float(pd.read_csv(tsv, sep="\t")["s"].iloc[0])
             extra.append(job - float(pd.read_parquet(point)["wall_s"].iloc[0]))
     return float(np.median(extra)) if extra else 0.0
@@ -211,7 +213,7 @@ def runtime_minutes(config: dict) -> dict[str, int]:
     ``RUNTIME_MARGIN`` times its wall time predicted from the run in ``config["runtime_from"]``
     where that run has records of its scene, else ``BOUND_MARGIN`` times its model's bound."""
     folder = config.get("runtime_from", "")
-    records = load_records(Path(folder) / "points") if folder else no_records()
+    records = load_records(folder) if folder else no_records()
     pred = predict(config, records)
     minutes = {}
     for scene in config["scenes"]:

@@ -17,17 +17,6 @@ IMAGES = "results_figures"  # the gallery's images, in a folder beside the page
 GROUPS = [("accuracy", "Accuracy (every model, key `accuracy`)"), ("pt_params", "Prandtl-Tomlinson (`model: pt`)"),
           ("hamiltonian_params", "Hamiltonian (`model: hamiltonian`)"),
           ("epm_params", "Elasto-plastic (`model: epm`)")]  # fmt: skip
-BENCHMARKS = {
-    "epm_instantaneous_size.parquet": ("Instantaneous EPM: sigma_c against L",
-                                       "python benchmarks/epm_instantaneous.py --study size"),
-    "epm_instantaneous_dt.parquet": ("Instantaneous EPM: the thermal branch against dt",
-                                     "python benchmarks/epm_instantaneous.py --study dt"),
-    "calibrate_errors.parquet": ("Error bars against the scatter of replicas", "python benchmarks/calibrate_errors.py"),
-    "chain_scatter.parquet": ("Error bars against the scatter of a flow curve's points (config/ham_chains.yaml)",
-                              "python benchmarks/chain_scatter.py results/ham_chains/flowcurves/ham_*.parquet"),
-    "collapse_windows.parquet": ("The free collapse fit in windows T <= T_max (config/epm_lowT.yaml)",
-                                 "python benchmarks/collapse_windows.py results/epm_lowT/flowcurves/epm_*.parquet"),
-}  # fmt: skip
 
 
 def _text(sub: dict, defs: dict | None = None) -> str:
@@ -71,18 +60,6 @@ def config_reference() -> str:
         props = {k: v for k, v in case["then"]["properties"].items() if v}
         out += [f"### `kind: {kind}`", "", *_table(props), ""]
     return "\n".join(out)
-
-
-def _benchmark_sections(folder: Path) -> list[str]:
-    out = []
-    for name, (title, command) in BENCHMARKS.items():
-        path = folder / name
-        if path.exists():
-            table = pd.read_parquet(path).drop(columns=["arguments"], errors="ignore")
-            keep = [c for c in table.columns if not c.startswith(("yielding_", "python", "numpy", "numba", "host"))]
-            out += [f"## {title}", "", f"`{command}`, as recorded in `{path}`:", "",
-                    table[keep].to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
-    return out
 
 
 def _measured(exponents: pd.DataFrame, scenes: list[str]) -> list[str]:
@@ -165,7 +142,8 @@ def results_page(results: Path, images: str = IMAGES) -> str:
     """The results page of the run in ``results``: the gallery (verdicts, the forest plot, each
     paper figure with its claim, numbers and verdict), then its summary (exponents against the
     theory and the paper, master-curve and Johnson-Samwer constants), the T = 0 fits, the cost of
-    its points by model, and the benchmark tables it holds. Images are linked as ``images/NAME.png``."""
+    its points by model and its accuracy study. Images are linked as ``images/NAME.png``; the
+    benchmarks' tables are on the measurements page (:mod:`yielding.measurements`)."""
     results = Path(results)
     tables = read_summary(results)
     out = [
@@ -197,7 +175,6 @@ def results_page(results: Path, images: str = IMAGES) -> str:
                     f"{cost['wall_s'].sum() / job_s:.0%} of that was simulation, the rest process start, "
                     "imports, compiled-code loads and FFT plans.", ""]  # fmt: skip
     out += _study_section(Path(layout.study(results, "accuracy.parquet")))
-    out += _benchmark_sections(results / "benchmarks")
     return "\n".join(out)
 
 

@@ -13,6 +13,7 @@ fits, which the summary sets beside the scene's statistical errors.
 import numpy as np
 import pandas as pd
 
+from . import layout
 from .scenes import SEPARATOR, TAG, sample_scenes, samples_of, with_samples
 
 
@@ -27,7 +28,7 @@ def estimate_inputs(config: dict, records: pd.DataFrame) -> tuple[dict, pd.DataF
 
 def sample_files(config: dict, results: str) -> list[str]:
     """The T = 0 fit files of the config's disorder samples, which the summary reads."""
-    return [f"{results}/fits/{name}/T0.parquet" for name in sample_scenes(config)]
+    return [layout.fit(results, name, "T0") for name in sample_scenes(config)]
 
 
 def spread(fits: pd.DataFrame, scene: str) -> dict:
