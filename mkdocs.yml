@@ -18,6 +18,7 @@ nav:
   - Models and scenes: models.md
   - Config reference: config.md
   - Statistics and reproducibility: statistics.md
+  - Fits and analyses: analysis.md
   - Results of the run: results.md
   - Accuracy, cost and speed: measurements.md
   - Running on a cluster: cluster.md

@@ -14,7 +14,7 @@ Three criteria for each scene with a theory entry:
 
 A figure's verdict comes from its scenes' criteria: ``reproduced`` when every one holds, ``not
 reproduced`` when none does, ``partly`` otherwise; ``not judged`` for a figure none of whose
-scenes has a theory entry. A figure that is not reproduced gets a cause of one sentence: the
+scenes has a theory entry. A figure not fully reproduced gets a cause of one sentence: the
 figure's own ``cause`` from the config where it gives one, else the failing criteria by name.
 """
 
