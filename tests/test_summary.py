@@ -5,6 +5,7 @@ import pandas as pd
 import pytest
 
 from yielding.analysis.summary import summary_markdown, summary_table
+from yielding.analysis.verdict import CRITERIA
 from yielding.io import write_parquet
 
 THEORY = {
@@ -87,3 +88,14 @@ def test_the_joint_bound_has_the_probability_of_the_one_dimensional_one():
     assert D2_MAX == pytest.approx(stats.chi2.ppf(probability, 2), rel=1e-12)
     assert stats.chi2.cdf(D2_MAX, 2) == pytest.approx(stats.chi2.cdf(Z_MAX**2, 1), rel=1e-12)
     assert round(D2_MAX, 2) == 6.18
+
+
+def test_the_summary_judges_each_figure_from_its_scenes_once():
+    """summary_table with figures: one verdict row per figure, its criteria counted once per scene."""
+    tables = summary_table(FITS, THEORY, {"f": {"scenes": ["near"], "claim": "c"}, "g": {"scenes": ["nowhere"]}})
+    e, f = tables["exponents"], tables["figures"].set_index("figure")
+    assert list(e.columns).count("T0_ok") == 1
+    assert f.loc["f", "criteria"] == 3 and f.loc["f", "held"] == int(
+        e.set_index("scene").loc["near", list(CRITERIA)].sum()
+    )
+    assert f.loc["g", "verdict"] == "not judged"

@@ -22,7 +22,7 @@ from pathlib import Path
 import jsonschema
 import pyarrow
 
-from . import __version__, sources
+from . import __version__, layout, sources
 from . import config as cfg
 from .checkpoint import KEY as CHECKPOINT_KEY
 from .checkpoint import Checkpoint, point_key
@@ -373,14 +373,22 @@ def cmd_show(args) -> None:
     print(table.to_markdown(index=False, floatfmt=args.floatfmt))
 
 
+REFERENCE_DEPENDS = ("pt", "hamiltonian", "epm", "analysis.summary")  # what a run's summary depends on
+
+
 def cmd_report(args) -> None:
+    import pandas as pd
+
     from .report import IMAGES, gallery_images, read_summary, readme_with_verdicts, results_page
 
     results = Path(args.results)
-    from . import layout
-
     if not Path(layout.summary(results, "parquet")).exists():
         raise cfg.ConfigError(f"{layout.summary(results, 'parquet')} does not exist: run the workflow first")
+    if args.reference:
+        from .provenance import write_table
+
+        summary = pd.read_parquet(layout.summary(results, "parquet"))
+        write_table(summary, layout.summary(args.reference, "parquet"), depends=REFERENCE_DEPENDS)
     if args.readme:
         readme = Path(args.readme)
         write_bytes(readme_with_verdicts(readme.read_text(), read_summary(results)).encode(), readme)
@@ -799,6 +807,7 @@ def _output_commands(sub) -> None:
     p.add_argument("results", metavar="DIR", help="the run's results folder (with summary.parquet)")
     p.add_argument("--out", metavar="OUT.md", help="Markdown file (written atomically), its images beside it")
     p.add_argument("--readme", metavar="README.md", help="rewrite this file's verdict table from the run's summary")
+    p.add_argument("--reference", metavar="DIR", help="keep the run's summary there, with its provenance (reference/)")
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("measurements", help="the docs' measurements page, made from the reference and benchmark tables")

@@ -118,8 +118,9 @@ def figure_verdict(scenes: pd.DataFrame, cause: str = "") -> dict:
 
 def figure_verdicts(exponents: pd.DataFrame, figures: dict) -> pd.DataFrame:
     """One row per figure of ``figures`` ({name: {scenes, caption, claim, cause}}, the paper's
-    figures of a config): its caption, claim and scenes, and :func:`figure_verdict`."""
-    judged = scene_criteria(exponents)
+    figures of a config), by name: its caption, claim and scenes, and :func:`figure_verdict`; ``exponents``
+    with or without :func:`scene_criteria`'s columns."""
+    judged = exponents if set(CRITERIA) <= set(exponents.columns) else scene_criteria(exponents)
     rows = []
     for name, spec in figures.items():
         scenes = judged[judged["scene"].isin(spec["scenes"])] if len(judged) else judged
@@ -127,7 +128,7 @@ def figure_verdicts(exponents: pd.DataFrame, figures: dict) -> pd.DataFrame:
         text = {k: spec.get(k, "") for k in ("caption", "claim")}
         rows.append({"figure": name, "scenes": ", ".join(spec["scenes"]), **text, **verdict})
     columns = ["figure", "scenes", "caption", "claim", "verdict", "held", "criteria", "failing", "cause"]
-    return pd.DataFrame(rows, columns=columns)
+    return pd.DataFrame(rows, columns=columns).sort_values("figure", ignore_index=True)
 
 
 def verdict_markdown(figures: pd.DataFrame, cause: bool = True) -> str:
