@@ -1,4 +1,4 @@
-"""The instantaneous EPM (plastic strain sigma_i, SPEC 1b): the effect of dt on its thermal
+"""The instantaneous EPM (plastic strain sigma_i, docs: Models): the effect of dt on its thermal
 branch, and the finite-size table of its T = 0 sigma_c.
 
 ``--study dt``: the flow-curve points at T = 0.003 and 0.01, gdot = 1e-4 to 1e-2 (and T = 0),

@@ -45,7 +45,7 @@ def test_every_model_has_its_parameter_group():
 
 @pytest.mark.parametrize("group", sorted(GROUPS))
 def test_every_parameter_has_a_checked_range(group):
-    """A choice has an enum; a number has a bound at least (the others: SPEC, and the models' check_params)."""
+    """A choice has an enum; a number has a bound at least (the others: the models' check_params)."""
     for key, sub in SCHEMA["$defs"][group]["properties"].items():
         if sub.get("type") in ("number", "integer"):
             bounds = {"minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"} & set(sub)

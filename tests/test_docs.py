@@ -12,6 +12,7 @@ import pytest
 import yaml
 
 from conftest import ROOT
+from yielding.cli import main
 from yielding.report import config_reference, results_page
 
 
@@ -89,11 +90,13 @@ def test_no_page_test_or_benchmark_refers_outside_the_repo():
 @pytest.mark.workflow
 def test_the_results_page_carries_the_runs_numbers_and_the_site_builds(ci_run, tmp_path):
     """The results page of the CI run quotes its T = 0 fits and summary as they are in its
-    files, and the site (pages, config reference, that results page) builds with --strict."""
+    files, and the site (pages, config reference, that results page with its images, the
+    measurements page from reference/) builds with --strict."""
     page = results_page(ci_run)
     fit = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "T0.parquet").iloc[0]
     assert f"{fit['sigma_c']:.4g}" in page and f"{fit['beta']:.4g}" in page
-    assert (ci_run / "summary.md").read_text().split("\n", 2)[2].strip()[:200] in page
+    exponents = (ci_run / "summary.md").read_text().split("## Exponents\n", 1)[1].strip()[:200]
+    assert exponents in page
     # the share of the simulate jobs' time spent simulating, from the jobs' and the points' own records
     job_s = sum(
         float(p.read_text().splitlines()[1].split("\t")[0])
@@ -102,9 +105,11 @@ def test_the_results_page_carries_the_runs_numbers_and_the_site_builds(ci_run, t
     wall_s = sum(pd.read_parquet(p)["wall_s"].sum() for p in (ci_run / "points").glob("*/*/*.parquet"))
     assert f"{wall_s / job_s:.0%} of that was simulation" in page
     docs = tmp_path / "docs"
-    shutil.copytree(ROOT / "docs", docs, ignore=shutil.ignore_patterns("config.md", "results.md"))
+    generated = [*GENERATED, "results_figures", "measurements"]
+    shutil.copytree(ROOT / "docs", docs, ignore=shutil.ignore_patterns(*generated))
     shutil.copy(ROOT / "config" / "README.md", docs / "config.md")
-    (docs / "results.md").write_text(page)
+    assert main(["report", str(ci_run), "--out", str(docs / "results.md")]) == 0
+    assert main(["measurements", "--reference", str(ROOT / "reference"), "--out", str(docs / "measurements.md")]) == 0
     settings = yaml.safe_load((ROOT / "mkdocs.yml").read_text())
     (tmp_path / "mkdocs.yml").write_text(yaml.safe_dump(settings | {"docs_dir": "docs", "site_dir": "site"}))
     mkdocs = Path(sys.executable).parent / "mkdocs"

@@ -1,4 +1,4 @@
-"""The Eshelby propagator's conventions (SPEC 1) and its pyFFTW application."""
+"""The Eshelby propagator's conventions (written in yielding.eshelby) and its pyFFTW application."""
 
 import subprocess
 import sys
@@ -45,7 +45,7 @@ def test_q0_is_the_models_choice():
 
 
 def test_self_term_of_the_continuum_kernel():
-    """G_ii = (1/N) sum_q G_q: about -0.57 for the continuum form with G_0 = -1 (SPEC 1b)."""
+    """G_ii = (1/N) sum_q G_q: about -0.57 for the continuum form with G_0 = -1."""
     g = self_term(eshelby_kernel(256, q0=-1.0), 256)
     assert g == pytest.approx(-0.57, abs=0.01)
     np.testing.assert_allclose(g, full_grid(256).sum() / 256**2 - 1 / 256**2, rtol=1e-12)

@@ -141,7 +141,7 @@ def test_long_run_keeps_position_exact(pt_params):
 @pytest.mark.parametrize("omega", [1.0, 1.5, 2.0, 3.0])
 def test_generic_force_has_zero_mean_and_its_exponent(omega):
     """The compiled force of ``potential: omega`` (what the kernel steps with) has zero mean
-    over a period, with c_omega from the SPEC's closed form (Gamma functions), not from the
+    over a period, with c_omega from its closed form (Gamma functions), not from the
     code's prefactor; and near its yield point x = 0 it rises from -1 as |x|^omega."""
     c_omega = 2 ** (omega / 2) * special.gamma(omega / 2 + 0.5) / (math.sqrt(math.pi) * special.gamma(omega / 2 + 1))
     assert pt.omega_prefactor(omega) == pytest.approx(2 ** (omega / 2) / c_omega, rel=1e-12)
