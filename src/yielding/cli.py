@@ -382,6 +382,8 @@ def cmd_report(args) -> None:
     from .report import IMAGES, gallery_images, read_summary, readme_with_verdicts, results_page
 
     results = Path(args.results)
+    if args.reference and not Path(args.reference).is_dir():
+        raise cfg.ConfigError(f"--reference {args.reference}: no such folder")
     if not Path(layout.summary(results, "parquet")).exists():
         raise cfg.ConfigError(f"{layout.summary(results, 'parquet')} does not exist: run the workflow first")
     if args.reference:
