@@ -103,7 +103,7 @@ def gallery(results: Path, tables: dict, images: str) -> list[str]:
         measured = _measured(exponents, f["scenes"].split(", ")) if len(exponents) else []
         if measured:
             out += ["**Measured:**", "", *measured, ""]
-        out += [f"**Verdict: {f['verdict']}** ({f['held']} of {f['criteria']} criteria hold)."]
+        out += [f"**Verdict: {f['verdict']}** ({int(f['held'])} of {int(f['criteria'])} criteria hold)."]
         if f["cause"]:
             out += [f"Cause: {f['cause']}."]
         out += [""]
