@@ -41,11 +41,12 @@ RECORD_COLUMNS = ("scene", "model", "T", "gdot", "sigma", "observable", "wall_s"
 # The parallel fraction p of a lattice step with FFTW threads, by model and L: Amdahl's
 # S(n) = 1 / (1 - p + p / n) through the 2-thread speed-up S2 of the step measured by
 # benchmarks/bench_threads.py (p = 2 (1 - 1 / S2), at least 0), rounded; between sizes linear
-# in log L, beyond them the nearest size's. Measured on a 2-core host that other jobs kept busy
-# (the table's load_average): a lower bound on what free cores give; rerun it where the jobs run.
+# in log L, beyond them the nearest size's. From reference/bench_threads.parquet, made on an idle
+# 2-core host (its load_average); the serial Numba passes keep p small below L = 2048. Rerun it
+# where the jobs run.
 THREAD_FRACTION = {
-    "hamiltonian": {256: 0.0, 512: 0.03, 1024: 0.05, 2048: 0.0},
-    "epm": {256: 0.0, 512: 0.0, 1024: 0.0, 2048: 0.26},
+    "hamiltonian": {256: 0.0, 512: 0.0, 1024: 0.0, 2048: 0.44},
+    "epm": {256: 0.0, 512: 0.0, 1024: 0.06, 2048: 0.2},
 }
 
 
