@@ -100,9 +100,10 @@ scenes:
     gdot: [1.0e-3, 0.5]
     seed: 10
 
-# The accuracy study (`snakemake --cores 2 accuracy`, about 25 minutes on 2 cores after `make
-# reproduce`, whose points it reuses; not part of the default target): one knob at a time,
-# each value a variant scene; results/study/ sets sigma_c, beta and S beside their cost.
+# The accuracy study (`snakemake --cores 2 accuracy` after `make reproduce`, whose points it
+# reuses; its cost first from `yielding estimate config/config.yaml --study`; not part of the
+# default target): one knob at a time, each value a variant scene; results/study/ sets
+# sigma_c, beta and S beside their cost.
 study:
   pt_cuspy:
     knobs: {rel_err: [0.01, 0.006], dt: [0.02, 0.2], gdot_min: [3.16e-4, 1.0e-3]}

@@ -129,7 +129,7 @@ def draw_calibrate_errors(tables: dict):
     )
     ax.axvline(1.0, color="k", ls="--")
     ax.set_yticks(y, df["point"], fontsize=7)
-    ax.set(xlabel="scatter of the replicas / stated error (95 % interval)")
+    ax.set(xlabel="replica scatter / stated error (95 %)")
     return fig
 
 
