@@ -5,48 +5,12 @@ cannot be understood, tested or moved apart. The graph is read from the sources 
 (every ``import`` and ``from ... import``, relative ones resolved, wherever they stand).
 """
 
-import ast
 from pathlib import Path
 
 import yielding
+from yielding.imports import import_graph
 
 PACKAGE = Path(yielding.__file__).parent
-
-
-def module_name(path: Path, root: Path) -> str:
-    parts = path.relative_to(root.parent).with_suffix("").parts
-    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
-
-
-def imports_of(path: Path, root: Path, modules: set[str]) -> set[str]:
-    """The modules of ``modules`` that ``path`` imports: ``from X import y`` counts X.y where that
-    is a module, else X; a name in a module counts the module."""
-    name = module_name(path, root)
-    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
-    found = set()
-    for node in ast.walk(ast.parse(path.read_text(), str(path))):
-        if isinstance(node, ast.Import):
-            targets = [alias.name for alias in node.names]
-        elif isinstance(node, ast.ImportFrom):
-            base = node.module or ""
-            if node.level:
-                anchor = package.split(".")[: len(package.split(".")) - (node.level - 1)]
-                base = ".".join([*anchor, *([base] if base else [])])
-            targets = [f"{base}.{a.name}" if f"{base}.{a.name}" in modules else base for a in node.names]
-        else:
-            continue
-        for target in targets:
-            while target and target not in modules:
-                target = target.rpartition(".")[0]
-            if target and target != name:
-                found.add(target)
-    return found
-
-
-def import_graph(root: Path = PACKAGE) -> dict[str, set[str]]:
-    files = sorted(root.rglob("*.py"))
-    modules = {module_name(f, root) for f in files}
-    return {module_name(f, root): imports_of(f, root, modules) for f in files}
 
 
 def circles(graph: dict[str, set[str]]) -> list[list[str]]:
@@ -93,5 +57,5 @@ def test_the_finder_finds_a_circle_kept_in_a_function(tmp_path):
 
 
 def test_the_package_imports_downward_only():
-    found = circles(import_graph())
+    found = circles(import_graph(PACKAGE))
     assert not found, "import circles: " + "; ".join(" <-> ".join(part) for part in found)

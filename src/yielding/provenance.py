@@ -14,7 +14,6 @@ module or package under ``models/`` (or any module of the package, ``steady`` or
 ``analysis.fits``), and every module of the package these import, transitively.
 """
 
-import ast
 import functools
 import hashlib
 import json
@@ -25,6 +24,7 @@ import sys
 from pathlib import Path
 
 from . import io, sources
+from .imports import import_graph, module_path
 
 PACKAGE = Path(__file__).resolve().parent
 # At import, which a benchmark does at its start: the load, and the sources as its modules were loaded.
@@ -32,55 +32,31 @@ LOAD_AT_START = os.getloadavg()
 _SOURCES = {path: path.read_bytes() for path in PACKAGE.rglob("*.py")}
 
 
-def _module_path(name: str) -> Path:
-    """The file of the package's module ``name`` (dotted, relative to the package), or its
-    package's ``__init__.py``."""
-    base = PACKAGE.joinpath(*name.split(".")) if name else PACKAGE
-    if base.is_dir():
-        return base / "__init__.py"
-    return base.with_suffix(".py")
-
-
-def _imports(path: Path) -> set[str]:
-    """The package's modules (dotted, relative to the package) that the file ``path`` imports."""
-    package = path.relative_to(PACKAGE).parts[:-1]
-    found = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.ImportFrom):
-            if node.level:
-                parent = package[: len(package) - node.level + 1]
-                module = [*parent, *(node.module.split(".") if node.module else [])]
-            elif node.module and node.module.split(".")[0] == PACKAGE.name:
-                module = node.module.split(".")[1:]
-            else:
-                continue
-            found.add(".".join(module))
-            found |= {".".join([*module, alias.name]) for alias in node.names}  # ``from . import ou_cell``
-        elif isinstance(node, ast.Import):
-            found |= {".".join(a.name.split(".")[1:]) for a in node.names if a.name.split(".")[0] == PACKAGE.name}
-    return {m for m in found if _module_path(m).is_file()}
+@functools.cache
+def _graph() -> dict[str, set[str]]:
+    return import_graph(PACKAGE)
 
 
 @functools.cache
 def source_files(name: str) -> tuple[Path, ...]:
     """The source files a model (``"epm"``: ``models/epm/``) or a module of the package
-    (``"steady"``, ``"analysis.fits"``) depends on: its own files (every file of a package) and
-    those of the package's modules they import, transitively; sorted."""
-    model = PACKAGE / "models" / name
-    if model.is_dir() or model.with_suffix(".py").is_file():
+    (``"steady"``, ``"analysis.fits"``) depends on: its own files (every module of a package) and
+    those of the package's modules they import (:func:`yielding.imports.import_graph`),
+    transitively; sorted."""
+    if (PACKAGE / "models" / name).is_dir() or (PACKAGE / "models" / f"{name}.py").is_file():
         name = f"models.{name}"
-    start = _module_path(name)
-    if not start.is_file():
+    full, graph = f"{PACKAGE.name}.{name}", _graph()
+    if full not in graph:
         raise KeyError(f"{name}: no such model or module of {PACKAGE.name}")
-    todo = sorted(start.parent.rglob("*.py")) if start.name == "__init__.py" and name else [start]
-    seen: set[Path] = set()
+    package = module_path(full, PACKAGE).name == "__init__.py"
+    todo = [m for m in graph if m == full or (package and m.startswith(f"{full}."))]
+    seen: set[str] = set()
     while todo:
-        path = todo.pop()
-        if path in seen:
-            continue
-        seen.add(path)
-        todo += [_module_path(m) for m in _imports(path)]
-    return tuple(sorted(seen))
+        module = todo.pop()
+        if module not in seen:
+            seen.add(module)
+            todo += graph[module]
+    return tuple(sorted(module_path(m, PACKAGE) for m in seen))
 
 
 def source_digest(name: str) -> str:

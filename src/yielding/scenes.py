@@ -18,6 +18,7 @@ import numpy as np
 
 from .errors import ConfigError
 from .keys import fmt
+from .layout import point_stem
 from .models import MODELS
 from .schema import load_schema
 
@@ -58,7 +59,8 @@ class Point:
 
     @property
     def stem(self) -> str:
-        return f"{self.scene}/T={self.T_str}/{self.drive}={self.value_str}"
+        """``SCENE/T=T/DRIVE=VALUE``: :func:`yielding.layout.point_stem`."""
+        return point_stem(self.scene, self.T_str, self.drive, self.value_str)
 
 
 def scene_points(config: dict, scene: str) -> list[Point]:

@@ -64,7 +64,7 @@ rule simulate:
     resources:
         # minutes: 3 times the wall time predicted from the run in runtime_from, or twice the
         # model's bound (yielding.cost.runtime_minutes)
-        runtime=lambda w: runtimes()[f"{w.scene}/T={w.T}/{w.drive}={w.value}"],
+        runtime=lambda w: runtimes()[layout.point_stem(w.scene, w.T, w.drive, w.value)],
         mem_mb=1000,
         cpus_per_task=lambda w, threads: threads,
     params:
