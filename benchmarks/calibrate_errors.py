@@ -13,8 +13,8 @@ import argparse
 
 import pandas as pd
 
+from yielding.assignments import parse_point
 from yielding.calibration import calibrate
-from yielding.cli import parse_point
 from yielding.models import MODELS
 from yielding.provenance import write_table
 

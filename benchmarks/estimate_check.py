@@ -15,7 +15,7 @@ import argparse
 import numpy as np
 import pandas as pd
 
-from yielding.cli import _read_config
+from yielding import composed
 from yielding.cost import job_overhead, load_records, predict
 from yielding.provenance import write_table
 
@@ -47,7 +47,7 @@ def main() -> None:
     parser.add_argument("--records", default="", help="another run's results folder to predict from")
     parser.add_argument("--out", default="results/benchmarks/estimate_check.parquet", help="the points' table")
     args = parser.parse_args()
-    config = _read_config(args.config)
+    config = composed.read(args.config).config
     actual = load_records(args.actual)
     if args.records:
         pred = predict(config, load_records(args.records))

@@ -14,7 +14,7 @@ import argparse
 import numpy as np
 import pandas as pd
 
-from yielding.cli import parse_point
+from yielding.assignments import parse_point
 from yielding.config import model_defaults
 from yielding.models import MODELS
 from yielding.provenance import write_table

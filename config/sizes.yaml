@@ -1,8 +1,8 @@
-# The finite-size study (issue 34): do sigma_c, the T = 0 beta, psi and 1/alpha approach the
+# The finite-size study: do sigma_c, the T = 0 beta, psi and 1/alpha approach the
 # theory as L grows? `snakemake --cores 2 --configfile config/sizes.yaml sizes` runs the three
 # scenes that miss the paper's collapse at four sizes each (the scene's own L and the study's
-# L variants; every other setting as in config/config.yaml), and the instantaneous EPM at T = 0
-# up to L = 512, then results/sizes/finite_size/ sets each number against 1/L with its
+# L variants; every other setting as in config/config.yaml), then results/sizes/finite_size/
+# sets each number against 1/L with its
 # extrapolation x(L) = x_inf + c / L (yielding.analysis.finite_size) and the verdict's criteria
 # at each L. `yielding estimate config/sizes.yaml --results results` (the scenes) and with
 # --study (the L variants) predict its cost from the default run's points. The sizes are
@@ -37,26 +37,6 @@ scenes:
     accuracy: {rel_err: 0.003, t_max: 4.0e+4}
     seed: 4
     theory: {psi: 0.75, inv_alpha: 0.5, paper: {beta: 1.42}}
-  # The instantaneous EPM at T = 0 (the default's epm_inst, seed and accuracy), its low-rate
-  # plateau sigma_c at L = 64 to 512 over gdot = 1e-4 to 1e-2
-  epm_inst_L64: &epm_inst
-    model: epm
-    params: {L: 64, alpha: 2.0, events: instantaneous, dt: 0.1}
-    temperatures: [0]
-    gdot: {logspace: [-4, -2, 5]}
-    accuracy: {rel_err: 0.003, t_max: 1.0e+8}
-    seed: 3
-    fit_T0: {shape: flat}
-    theory: {psi: 0.75, inv_alpha: 0.5, paper: {sigma_c: 0.8095, beta: 1.5}}
-  epm_inst_L128:
-    <<: *epm_inst
-    params: {L: 128, alpha: 2.0, events: instantaneous, dt: 0.1}
-  epm_inst_L256:
-    <<: *epm_inst
-    params: {L: 256, alpha: 2.0, events: instantaneous, dt: 0.1}
-  epm_inst_L512:
-    <<: *epm_inst
-    params: {L: 512, alpha: 2.0, events: instantaneous, dt: 0.1}
 
 study:
   ham_cuspy:
@@ -68,8 +48,6 @@ study:
 
 finite_size:
   omega: 1.0
-  families:
-    epm_inst: [epm_inst_L64, epm_inst_L128, epm_inst_L256, epm_inst_L512]
 
 # The free collapse fits of the three scenes (their settings as in config/config.yaml)
 figures:

@@ -81,8 +81,9 @@ def test_the_analysis_defaults_are_the_schema_s():
     import inspect
 
     from yielding.analysis.collapse_fit import fit_collapse, selected_rows
+    from yielding.analysis.collapse_settings import SEARCH as COLLAPSE_SEARCH
+    from yielding.analysis.collapse_settings import SELECTION as COLLAPSE_SELECTION
     from yielding.analysis.fits import fit_t0
-    from yielding.cli import COLLAPSE_SEARCH, COLLAPSE_SELECTION
 
     defs = ycfg.load_schema()["$defs"]
     figure = next(b["then"]["properties"] for b in defs["figure"]["allOf"]

@@ -19,6 +19,7 @@ from test_config import CI, mutated
 from conftest import ROOT, model_defaults
 from yielding import cli
 from yielding import config as ycfg
+from yielding.cli import args as cli_args
 from yielding.cli import main
 from yielding.eshelby import eshelby_kernel, self_term
 from yielding.models import MODELS, epm
@@ -456,17 +457,17 @@ def kind(action) -> str:
     for k in (".parquet", ".npz", ".yaml"):  # files read
         if metavar.endswith(k):
             return k
-    if getattr(action.type, "__name__", "") == "_json_object":
+    if action.type is cli_args.json_object:
         return "JSON"
-    if action.type in (int, float) or hasattr(action.type, "minimum") or action.type in (cli._positive, cli._positives):
+    if action.type in (int, float, cli_args.positive, cli_args.positives) or hasattr(action.type, "minimum"):
         return "number"
     return "free"
 
 
 def bad_numbers(action) -> list[str]:
-    if hasattr(action.type, "minimum"):  # cli._integer(minimum): counts, cores, replicas, lattice sizes
+    if hasattr(action.type, "minimum"):  # cli_args.integer(minimum): counts, cores, replicas, lattice sizes
         return sorted({str(action.type.minimum - 1), "0", "-3", "1.5", "x1"})
-    return ["0", "-3", "x1", *(["0.1,x"] if action.type is cli._positives else [])]
+    return ["0", "-3", "x1", *(["0.1,x"] if action.type is cli_args.positives else [])]
 
 
 def subcommands():

@@ -10,7 +10,7 @@ from conftest import model_defaults
 from yielding.config import accuracy
 from yielding.eshelby import eshelby_kernel, self_term
 from yielding.models import epm
-from yielding.models.epm import activation, release
+from yielding.models.epm import activation, release, stretch
 from yielding.steady import run_to_steady_state
 
 
@@ -99,9 +99,9 @@ def waiting_steps(sampler, x, T, alpha, dt, n, x_cut, p_cut, seed=0):
             while not activation._activate(s, sy, active, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, marks):
                 k += 1
         else:
-            k, kind, _ = activation._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks,
-                                                *activation.stretch_scratch(1))  # fmt: skip
-            assert kind == activation.THERMAL
+            k, kind, _ = stretch._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks,
+                                                *stretch.stretch_scratch(1))  # fmt: skip
+            assert kind == stretch.THERMAL
         out[r] = k
     return out
 
@@ -136,16 +136,16 @@ def test_event_sampler_has_the_law_of_fixed_steps_under_loading(alpha, cap):
     T, dt, v, n = 0.02, 0.1, 2e-3, 4000
     x = np.array([0.15, 0.2, 0.21, 0.3, 0.45])
     x_cut = (activation.CUT * T) ** (1.0 / alpha)
-    assert (cap * v <= activation.LOOK * x_cut) == (cap < 75)  # the short cap takes the look-ahead
-    last, kind_last = (74, activation.ATHERMAL) if cap >= 75 else (cap, activation.QUIET)
+    assert (cap * v <= stretch.LOOK * x_cut) == (cap < 75)  # the short cap takes the look-ahead
+    last, kind_last = (74, stretch.ATHERMAL) if cap >= 75 else (cap, stretch.QUIET)
     p_cut = -math.expm1(-dt * math.exp(-activation.CUT))
     s, sy, marks = np.zeros(x.size), x.copy(), np.zeros(x.size, dtype=np.bool_)
     rng = np.random.default_rng(7)
-    ends, marked, scratch = np.empty(n, dtype=np.int64), np.zeros(x.size), activation.stretch_scratch(x.size)
+    ends, marked, scratch = np.empty(n, dtype=np.int64), np.zeros(x.size), stretch.stretch_scratch(x.size)
     for r in range(n):
         marks[:] = False
-        k, kind, _ = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, cap, marks, *scratch)
-        thermal = kind == activation.THERMAL
+        k, kind, _ = stretch._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, p_cut, True, cap, marks, *scratch)
+        thermal = kind == stretch.THERMAL
         assert (thermal and k <= last or (k, kind) == (75 if cap >= 75 else cap, kind_last)) and thermal == marks.any()
         ends[r] = k if thermal else last + 1
         marked += marks
@@ -179,11 +179,11 @@ def test_event_sampler_finds_the_first_crossing_among_its_near_sites():
             sy[17] = s[17] + 93 * v
         first = next(k for k in range(1, 200) if np.any(sy - (s + k * v) <= 0.0))
         for cap in (110, 10**6):
-            assert (cap * v <= activation.LOOK * x_cut) == (cap == 110)
+            assert (cap * v <= stretch.LOOK * x_cut) == (cap == 110)
             marks = np.zeros(s.size, dtype=np.bool_)
-            k, kind, _ = activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, cap, marks,
-                                                *activation.stretch_scratch(s.size))  # fmt: skip
-            assert (k, kind) == (first, activation.ATHERMAL) and not marks.any()
+            k, kind, _ = stretch._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, cap, marks,
+                                                *stretch.stretch_scratch(s.size))  # fmt: skip
+            assert (k, kind) == (first, stretch.ATHERMAL) and not marks.any()
 
 
 def test_a_step_after_a_stretch_draws_as_a_full_activation_pass():
@@ -197,8 +197,8 @@ def test_a_step_after_a_stretch_draws_as_a_full_activation_pass():
     sy[100] = s[100] - 0.01  # past its threshold
     T, alpha, dt, v, cap = 0.01, 2.0, 0.1, 1e-3, 40
     x_cut, p_cut = (activation.CUT * T) ** (1.0 / alpha), 1e-4  # p_cut large enough to take far candidates
-    near_mask, near, bins = activation.stretch_scratch(s.size)
-    m = activation._near_bins(s, sy, 0.0, T, alpha, x_cut, cap * v * (1 + 1e-12), near_mask, near, bins)[0]
+    near_mask, near, bins = stretch.stretch_scratch(s.size)
+    m = stretch._near_bins(s, sy, 0.0, T, alpha, x_cut, cap * v * (1 + 1e-12), near_mask, near, bins)[0]
     assert m < s.size  # few near sites: only they are listed
     active = np.zeros(s.size, dtype=np.bool_)
     for k in (1, 17, cap):
@@ -223,8 +223,8 @@ def test_event_sampler_bins_bound_their_sites():
     listings = set()
     for T, alpha, shift in [(0.01, 2.0, 0.05), (0.003, 1.5, 0.0), (0.003, 1.5, 0.03), (0.1, 2.0, 0.2)]:
         x_cut, load = (activation.CUT * T) ** (1.0 / alpha), 0.3
-        near_mask, listed, bins = activation.stretch_scratch(s.size)
-        m, counts, edges, x_min = activation._near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, listed, bins)
+        near_mask, listed, bins = stretch.stretch_scratch(s.size)
+        m, counts, edges, x_min = stretch._near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, listed, bins)
         listings.add(m == s.size)
         x = sy - (s + load)
         near = x - shift < x_cut

@@ -96,3 +96,26 @@ def test_the_sizes_target_plans_every_size_and_nothing_else(snakemake_exe, tmp_p
     assert fitted == set(members)
     sizes = {full["scenes"][s]["params"]["L"] for s in members}
     assert {o for o in outputs if o.startswith(f"{res}/fftw/")} == {f"{res}/fftw/L={L}.wisdom" for L in sizes}
+
+
+def _row(x_inf, err, c, theory, quantity="beta", omega=1.0, stable=True, p_value=0.5):
+    return {"quantity": quantity, "x_inf": x_inf, "x_inf_err": err, "c": c, "omega": omega, "theory": theory,
+            "stable": stable, "p_value": p_value}  # fmt: skip
+
+
+def test_the_answer_reads_the_trend_against_the_tolerance():
+    """x = 1.5 - 6/L against the theory 1.5 lies within 10 % (0.15) exactly from L = 6 / 0.15 = 40;
+    a limit 0.3 away misses by more than 2 errors of 0.05, not by 2 errors of 0.1; sigma_c is held
+    to the verdict's absolute 0.005, not to 10 %."""
+    near = _row(1.5, 0.01, -6.0, 1.5)
+    ahead = fs.answer(near, 32.0, 1.5 - 6 / 32)
+    assert ahead["answer"] == "approaches" and ahead["L_within"] == pytest.approx(40.0, rel=0.01)
+    assert fs.answer(near, 128.0, 1.5 - 6 / 128)["answer"] == "within"
+    assert fs.answer(_row(1.2, 0.05, -6.0, 1.5), 128.0, 1.15)["answer"] == "misses"
+    assert fs.answer(_row(1.2, 0.1, -6.0, 1.5), 128.0, 1.15)["answer"] == "undecided"
+    assert fs.answer(_row(1.2, 0.1, -6.0, float("nan")), 128.0, 1.15)["answer"] == "unknown"
+    sigma_c = _row(0.80, 0.001, 0.5, 0.8095, quantity="sigma_c")
+    assert fs.answer(sigma_c, 512.0, 0.801)["answer"] == "misses"  # 1.2 % off: within 10 %, not 0.005
+    assert fs.answer(sigma_c | {"x_inf": 0.807}, 64.0, 0.815)["L_within"] == pytest.approx(0.5 / 0.0075, rel=0.01)
+    assert not fs.answer(near | {"stable": False}, 128.0, 1.45)["form_ok"]
+    assert not fs.answer(near | {"p_value": 0.001}, 128.0, 1.45)["form_ok"]

@@ -59,3 +59,15 @@ def test_the_finder_finds_a_circle_kept_in_a_function(tmp_path):
 def test_the_package_imports_downward_only():
     found = circles(import_graph(PACKAGE))
     assert not found, "import circles: " + "; ".join(" <-> ".join(part) for part in found)
+
+
+MAX_LINES = 400  # a module longer than this holds more than one idea
+
+
+def test_no_module_is_over_the_line_limit():
+    long = {
+        str(p.relative_to(PACKAGE)): n
+        for p in PACKAGE.rglob("*.py")
+        if (n := len(p.read_text().splitlines())) > MAX_LINES
+    }
+    assert not long, f"modules over {MAX_LINES} lines (split them by idea): {long}"

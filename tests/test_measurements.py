@@ -10,7 +10,7 @@ import sys
 import pandas as pd
 import pytest
 
-from yielding import io, measurements, provenance, sources
+from yielding import io, measurements, provenance, sources, tables
 
 
 def table(name: str = "x") -> pd.DataFrame:
@@ -117,7 +117,7 @@ def test_the_page_lists_every_reference_table_with_its_commit_and_command(tmp_pa
         "something_new": "python benchmarks/something_new.py --fast",
     }
     for name, command in commands.items():
-        text = section(page, measurements.title(name))
+        text = section(page, tables.title(name))
         assert f"From `{ref / name}.parquet`, made " in text
         assert f"at commit `{commit}`" in text and f"by `{command}`" in text
     assert f"From `{ref / 'accuracy.parquet'}`; no provenance recorded" in page

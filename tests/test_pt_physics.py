@@ -8,7 +8,7 @@ import pytest
 from scipy import integrate, special, stats
 
 from yielding.config import accuracy
-from yielding.models import pt
+from yielding.models import pt, pt_steppers
 from yielding.noise import fill_eta_h, fill_stable
 from yielding.steady import run_to_steady_state
 
@@ -148,7 +148,7 @@ def test_generic_force_has_zero_mean_and_its_exponent(omega):
     a_omega = pt.omega_prefactor(omega)
 
     def force(u):
-        return pt._force(u, pt.OMEGA, omega, a_omega)
+        return pt_steppers.force(u, pt_steppers.OMEGA, omega, a_omega)
 
     assert integrate.quad(force, 0.0, 1.0, limit=200)[0] == pytest.approx(0.0, abs=1e-10)
     u = np.array([1e-4, 1e-3])
@@ -160,7 +160,11 @@ def test_generic_force_has_zero_mean_and_its_exponent(omega):
 
 def test_smooth_force_is_the_sine():
     grid = np.linspace(0.0, 1.0, 10001)[:-1]
-    np.testing.assert_allclose([pt._force(v, pt.SMOOTH, 0.0, 0.0) for v in grid], np.sin(2 * np.pi * grid), atol=1e-15)
+    np.testing.assert_allclose(
+        [pt_steppers.force(v, pt_steppers.SMOOTH, 0.0, 0.0) for v in grid],
+        np.sin(2 * np.pi * grid),
+        atol=1e-15,
+    )
 
 
 def test_the_stable_jump_law_makes_sigma_independent_of_dt(pt_params):

@@ -20,7 +20,7 @@ from yielding.config import accuracy
 from yielding.disorder import widths
 from yielding.models import epm, pt
 from yielding.models import hamiltonian as hm
-from yielding.models.epm import activation
+from yielding.models.epm import activation, stretch
 from yielding.noise import fill_eta_h, fill_stable
 from yielding.steady import run_to_steady_state
 
@@ -91,13 +91,13 @@ def test_event_sampler_bounds_the_site_nearest_its_threshold(alpha):
     s, sy = np.zeros(1), np.array([np.nextafter(2 * v, 1.0)])
     marks = np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(4)
-    scratch = activation.stretch_scratch(1)
-    kinds = [activation._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks, *scratch)[:2]
+    scratch = stretch.stretch_scratch(1)
+    kinds = [stretch._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks, *scratch)[:2]
              for _ in range(n)]  # fmt: skip
-    assert {k for k, kind in kinds if kind == activation.ATHERMAL} == {3}
+    assert {k for k, kind in kinds if kind == stretch.ATHERMAL} == {3}
     p1, p2 = (-math.expm1(-dt * math.exp(-((sy[0] - k * v) ** alpha) / T)) for k in (1, 2))
     expected = 1.0 - (1.0 - p1) * (1.0 - p2)
-    thermal = sum(kind == activation.THERMAL for _, kind in kinds) / n
+    thermal = sum(kind == stretch.THERMAL for _, kind in kinds) / n
     assert abs(thermal - expected) < 5 * math.sqrt(expected * (1 - expected) / n)
 
 
@@ -110,9 +110,9 @@ def test_event_sampler_ends_at_once_at_a_site_above_threshold(v):
     rng = np.random.default_rng(0)
     before = rng.bit_generator.state
     for cap in (10, 10**6):  # within the look-ahead and beyond it
-        k, kind, _ = activation._quiet_stretch(s, sy, 0, v, rng, 0.01, 2.0, 0.1, 0.45, 1e-9, True, cap, marks,
-                                            *activation.stretch_scratch(3))  # fmt: skip
-        assert (k, kind) == (1, activation.ATHERMAL) and not marks.any()
+        k, kind, _ = stretch._quiet_stretch(s, sy, 0, v, rng, 0.01, 2.0, 0.1, 0.45, 1e-9, True, cap, marks,
+                                            *stretch.stretch_scratch(3))  # fmt: skip
+        assert (k, kind) == (1, stretch.ATHERMAL) and not marks.any()
     assert rng.bit_generator.state == before
 
 
@@ -123,9 +123,9 @@ def test_event_sampler_at_the_lowest_temperature_waits_without_drawing():
     s, sy, marks = np.zeros(1), np.array([0.3]), np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(0)
     before = rng.bit_generator.state
-    k, kind, _ = activation._quiet_stretch(s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks,
-                                        *activation.stretch_scratch(1))  # fmt: skip
-    assert (k, kind) == (10**12, activation.QUIET) and not marks.any()
+    k, kind, _ = stretch._quiet_stretch(s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks,
+                                        *stretch.stretch_scratch(1))  # fmt: skip
+    assert (k, kind) == (10**12, stretch.QUIET) and not marks.any()
     assert rng.bit_generator.state == before
 
 

@@ -27,6 +27,7 @@ import pandas as pd
 from . import scenes
 from .config import validate
 from .cost import as_records, predict
+from .errors import ConfigError
 from .scenes import point_scene as point_scene  # as the workflow and check-config call it
 
 MEASURES = ("sigma_c_error", "beta_error", "theory_S")
@@ -115,6 +116,32 @@ def table(rows: pd.DataFrame, exact_sigma_c: dict[str, float] | None = None) -> 
             group[f"pareto_{measure}"] = pareto(group["seconds"], group[measure])
         out.append(group)
     return pd.concat(out, ignore_index=True)
+
+
+def from_fits(spec: dict, paper: dict | None) -> pd.DataFrame:
+    """:func:`table` of the variants in ``spec``, ``{variants: [{base, knob, value, flow, t0,
+    collapse}], theory: {scene: {psi, inv_alpha}}, exact_sigma_c: {scene: value}}`` (the files
+    of each variant's flow curve and fits), with each scene's ``paper_seconds`` in ``paper``."""
+    for key in ("variants", "theory"):
+        if key not in spec:
+            raise ConfigError(f"--spec: the key {key!r} is missing (keys: variants, theory, exact_sigma_c)")
+    rows, paper_s = [], {}
+    for v in spec["variants"]:
+        flow = pd.read_parquet(v["flow"])
+        t0, collapse = pd.read_parquet(v["t0"]).iloc[0], pd.read_parquet(v["collapse"]).iloc[0]
+        rows.append(variant_row(v, flow, t0, collapse, spec["theory"][v["base"]]))
+        if v["knob"] == "default":
+            paper_s[v["base"]] = paper_seconds(paper, v["base"], flow)
+    out = table(pd.DataFrame(rows), spec.get("exact_sigma_c"))
+    out["paper_seconds"] = out["base"].map(paper_s)
+    return out
+
+
+def markdown(study: pd.DataFrame) -> str:
+    """The study's page: the cheapest variant per error level (:func:`cheapest`), then every one."""
+    text = ["# The accuracy study", "", cheapest(study).to_markdown(index=False, floatfmt=".3g"), "",
+            study.to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
+    return "\n".join(text)
 
 
 def cheapest(study: pd.DataFrame, levels=(0.10, 0.03, 0.01)) -> pd.DataFrame:

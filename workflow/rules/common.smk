@@ -15,6 +15,7 @@ sys.path.insert(0, str(SRC))
 import dataclasses  # noqa: E402
 import jsonschema  # noqa: E402
 import yielding.analysis.finite_size as yfinite  # noqa: E402
+import yielding.composed as ycomposed  # noqa: E402
 import yielding.config as ycfg  # noqa: E402
 import yielding.layout as layout  # noqa: E402
 import yielding.samples as ysamples  # noqa: E402
@@ -36,14 +37,14 @@ def _validated(config):
     return config
 
 
-_validated(config)
+# The config composed (yielding.composed): validated in place, the variant scenes of the
+# accuracy study (rules in study.smk), and every scene a job may name, the variants' and the
+# disorder samples' (T = 0 points at other disorder seeds, whose T = 0 fits the summary reads)
+# included; the default target and the figures only ever name the config's own.
+COMPOSED = ycomposed.compose(config, validate=_validated)
 RESULTS = config["results"]
-# The variant scenes of the accuracy study (rules in study.smk) and the scenes' disorder
-# samples (T = 0 points at other disorder seeds, whose T = 0 fits the summary reads); jobs
-# look scenes up in WITH_STUDY, the default target and the figures only ever name the
-# config's own.
-STUDY = ystudy.variants(config)
-WITH_STUDY = ystudy.with_variants(ysamples.with_samples(config))
+STUDY = COMPOSED.study
+WITH_STUDY = COMPOSED.every
 # The rules' `python` is the interpreter that runs Snakemake, not whatever `python` comes first
 # on PATH (a shell function in every job's bash, before the rule's command); with
 # `--sdm conda` it is the job's conda environment's, which installs the package itself.

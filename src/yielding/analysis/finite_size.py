@@ -23,7 +23,10 @@ from scipy import stats
 
 from ..errors import ConfigError
 from ..scenes import variants
+from .summary import exponents
+from .verdict import REL_TOL, SIGMA_C_TOL
 
+DEPENDS = ("hamiltonian", "epm", "analysis.finite_size", "analysis.summary")  # its tables' sources (provenance)
 Z_STABLE = 2.0
 MIN_SIZES = 2  # two unknowns: at least two sizes for a fit (none left to check chi2)
 
@@ -90,7 +93,8 @@ QUANTITIES = {
 def extrapolations(sizes: pd.DataFrame, omega: float = 1.0) -> pd.DataFrame:
     """One row per model (``family``) and quantity of :data:`QUANTITIES`: the extrapolation with its
     check (:func:`with_check`) over the family's sizes, the theory's value (or the paper's, for
-    sigma_c) and ``z_theory = (x_inf - theory) / x_inf_err``. ``sizes``: one row per family and
+    sigma_c), ``z_theory = (x_inf - theory) / x_inf_err``, the value at the largest size, and
+    what the trend says of it (:func:`answer`). ``sizes``: one row per family and
     L with the summary's exponent columns (:func:`yielding.analysis.summary.exponents`)."""
     out = []
     for family, group in sizes.groupby("family", sort=False):
@@ -102,17 +106,70 @@ def extrapolations(sizes: pd.DataFrame, omega: float = 1.0) -> pd.DataFrame:
                 continue
             theory = float(group[truth].iloc[0]) if truth in group else math.nan
             z = (fit["x_inf"] - theory) / fit["x_inf_err"] if fit["x_inf_err"] > 0 else math.nan
-            out.append(
-                {
-                    "family": family,
-                    "quantity": name,
-                    **fit,
-                    "theory": theory,
-                    "z_theory": z,
-                    "sizes": " ".join(str(int(v)) for v in group["L"]),
-                }
-            )
+            row = {"family": family, "quantity": name, **fit, "theory": theory, "z_theory": z}
+            last = group.dropna(subset=[value]).sort_values("L").iloc[-1]
+            row |= {"L_max": int(last["L"]), "at_L_max": float(last[value])}
+            row |= answer(row, row["L_max"], row["at_L_max"])
+            out.append(row | {"sizes": " ".join(str(int(v)) for v in group["L"])})
     return pd.DataFrame(out)
+
+
+L_GRID = np.geomspace(8.0, 1e6, 2001)  # the sizes at which a trend is read, for "within REL_TOL from L"
+
+
+def tolerance(quantity: str, theory: float) -> float:
+    """How near the theory a quantity must lie, as the verdict asks: ``SIGMA_C_TOL`` for sigma_c
+    (against the paper's), ``REL_TOL |theory|`` for an exponent."""
+    return SIGMA_C_TOL if quantity == "sigma_c" else REL_TOL * abs(theory)
+
+
+def answer(row: dict, L_max: float, x_at_L_max: float) -> dict:
+    """What one extrapolation (a row of :func:`extrapolations`) says of its quantity against the
+    theory, if the trend ``x_inf + c L^-omega`` holds: ``answer`` is ``within`` (the largest size
+    run, ``L_max``, already lies within :func:`tolerance` of it), ``approaches`` (the limit does,
+    from ``L_within``), ``misses`` (the limit lies beyond the tolerance by more than 2 errors),
+    ``undecided`` (beyond, but within 2 errors) or ``unknown`` (no fit or no theory); ``gap`` is
+    ``|x_inf / theory - 1|``; ``form_ok``: the fit without the smallest L agrees and chi2's p-value
+    is at least 0.01 (else the trend itself is in doubt)."""
+    theory, x_inf, err = row["theory"], row["x_inf"], row["x_inf_err"]
+    form_ok = bool(row["stable"]) and not (row["p_value"] < 0.01)
+    out = {"answer": "unknown", "L_within": math.nan, "gap": math.nan, "form_ok": form_ok}
+    if not (math.isfinite(theory) and math.isfinite(x_inf) and theory != 0):
+        return out
+    tol = tolerance(row["quantity"], theory)
+    out["gap"] = abs(x_inf / theory - 1)
+    if abs(x_inf - theory) <= tol:
+        outside = np.abs(x_inf + row["c"] * L_GRID ** -row["omega"] - theory) > tol
+        out["L_within"] = float(L_GRID[np.flatnonzero(outside)[-1] + 1]) if outside.any() else float(L_GRID[0])
+        done = abs(x_at_L_max - theory) <= tol and out["L_within"] <= L_max
+        return out | {"answer": "within" if done else "approaches"}
+    return out | {"answer": "misses" if abs(x_inf - theory) > tol + 2 * err else "undecided"}
+
+
+def size_table(members: list[dict]) -> pd.DataFrame:
+    """One row per member ``{family, scene, L, theory, t0, collapse}`` (``collapse`` optional): the
+    summary's exponent columns of its fits (the files ``t0``, ``collapse``), with family and L."""
+    rows = []
+    for m in members:
+        fits = pd.concat([pd.read_parquet(m[k]).assign(scene=m["scene"]) for k in ("t0", "collapse") if k in m])
+        rows.append(exponents(fits, {m["scene"]: m["theory"]}).assign(family=m["family"], L=int(m["L"])))
+    return pd.concat(rows, ignore_index=True)
+
+
+SHOWN = ["family", "L", "sigma_c_T0", "sigma_c_T0_err", "beta_T0", "beta_T0_err", "psi", "psi_err",
+         "inv_alpha", "inv_alpha_err", "T0_ok", "collapse_ok", "free_fit_ok"]  # fmt: skip
+
+
+def markdown(sizes: pd.DataFrame, table: pd.DataFrame) -> str:
+    """The study's page: the numbers at each L with the verdict's criteria, then their
+    extrapolations (:func:`extrapolations`)."""
+    text = ["# The finite-size study", "", "At each L, with the verdict's criteria:", ""]
+    text += [sizes[[c for c in SHOWN if c in sizes]].to_markdown(index=False, floatfmt=".4g"), ""]
+    text += ["Extrapolated, x(L) = x_inf + c L^-omega (z_drop: the fit without the smallest L against it;"]
+    text += ["z_theory: x_inf against the theory, or the paper for sigma_c; answer: what the trend says,"]
+    text += ["within the verdict's tolerance from L_within on):", ""]
+    text += [table.to_markdown(index=False, floatfmt=".4g"), ""]
+    return "\n".join(text)
 
 
 def families(config: dict) -> dict[str, list[tuple[str, int]]]:

@@ -4,6 +4,7 @@ extrapolation ``x(L) = x_inf + c L^-omega`` of each family and the theory's valu
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.figure import Figure
 
 from ..analysis.finite_size import QUANTITIES
 from .output import save
@@ -17,12 +18,17 @@ LABELS = {
 
 
 def sizes_figure(sizes: pd.DataFrame, extrapolation: pd.DataFrame, pdf) -> None:
+    """:func:`draw`, written: the PDF, the PNG and ``sizes`` as the Parquet of the plotted numbers."""
+    save(draw(sizes, extrapolation), sizes, pdf)
+
+
+def draw(sizes: pd.DataFrame, extrapolation: pd.DataFrame) -> Figure:
     """One panel per quantity against ``1/L``: each family's values with their errors (one
     colour a family), its extrapolation as a line from the largest 1/L to 0 with ``x_inf`` and
     its error at 0 (open where the check without the smallest L fails), and the theory's value
-    (the paper's for sigma_c) dashed in the family's colour. Writes the PDF, the PNG and
-    ``sizes`` as the Parquet of the plotted numbers."""
-    fig, axes = plt.subplots(1, len(QUANTITIES), figsize=(4.2 * len(QUANTITIES), 4), constrained_layout=True)
+    (the paper's for sigma_c) dashed in the family's colour."""
+    fig = Figure(figsize=(4.2 * len(QUANTITIES), 4), layout="constrained")
+    axes = fig.subplots(1, len(QUANTITIES))
     families = list(dict.fromkeys(sizes["family"]))
     colors = {f: plt.get_cmap("tab10")(i) for i, f in enumerate(families)}
     for ax, (name, (value, error, _)) in zip(axes, QUANTITIES.items(), strict=True):
@@ -53,4 +59,4 @@ def sizes_figure(sizes: pd.DataFrame, extrapolation: pd.DataFrame, pdf) -> None:
         ax.set_xlim(left=-0.002)
     axes[0].legend(fontsize=7)
     fig.suptitle("Finite size: values at each L, extrapolation x_inf + c / L^omega (squares), theory dashed")
-    save(fig, sizes, pdf)
+    return fig

@@ -62,9 +62,10 @@ from ...errors import NonFiniteState
 from ...eshelby import EshelbyFFT, eshelby_kernel
 from ...noise import stream
 from ..contract import STARTUP_SECONDS, SystemBase, check_lattice
-from .activation import CUT, stretch_scratch
+from .activation import CUT
 from .loop import RUN_MIN, Counters, _Arrays, _Model, _run
 from .release import WHEEL
+from .stretch import stretch_scratch
 
 DRIVE = "gdot"
 USES_FFT = True  # its jobs plan FFTs from the workflow's wisdom (rule fftw_wisdom)

@@ -6,12 +6,13 @@ from typing import NamedTuple
 import numpy as np
 
 from ...sources import njit
-from .activation import QUIET, THERMAL, _activate, _activate_listed, _finite_sources, _quiet_stretch
+from .activation import _activate, _activate_listed, _finite_sources
 from .release import _fill_wheel, _marked, _propagate, _renew, _renew_finite, _sources
+from .stretch import QUIET, THERMAL, _quiet_stretch
 
 RUN_MIN = 4.0  # event-driven: quiet stretches replace fixed steps where quiet runs are this long
 RUN_WEIGHT = 0.125  # weight of the latest quiet run in their running mean
-AHEAD = 16  # thermal: a quiet stretch is capped at this many mean quiet runs (activation.LOOK)
+AHEAD = 16  # thermal: a quiet stretch is capped at this many mean quiet runs (stretch.LOOK)
 
 
 @njit(cache=True)
@@ -75,7 +76,7 @@ class _Arrays(NamedTuple):
     off: np.ndarray
     marks: np.ndarray
     idx: np.ndarray  # scratch: the sources of a step
-    near_mask: np.ndarray  # scratch of a quiet stretch (activation.stretch_scratch)
+    near_mask: np.ndarray  # scratch of a quiet stretch (stretch.stretch_scratch)
     near: np.ndarray
     bins: np.ndarray
     bits: np.ndarray  # scratch: a step's finite events that start, a bit per site (activation._finite_sources)
