@@ -1,5 +1,7 @@
 """Synthetic flow curves built from the formulas the fits assume, with Gaussian noise of known size."""
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 
@@ -11,6 +13,12 @@ def coverage_band(n: int, rate: float = ONE_SIGMA, z: float = 3.5) -> tuple[floa
     """Where the fraction of n independent intervals covering the truth lies, but for a 1 in 4000 chance."""
     half = z * np.sqrt(rate * (1 - rate) / n)
     return rate - half, rate + half
+
+
+def fit_row(record, **values) -> dict:
+    """A row of ``record``'s fit table: ``values``, the record's defaults, NaN for the other fields."""
+    fields = dataclasses.fields(record)
+    return {f.name: np.nan if f.default is dataclasses.MISSING else f.default for f in fields} | values
 
 
 def flow_table(T, gdot, sigma, measured: str, err) -> pd.DataFrame:

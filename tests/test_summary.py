@@ -3,7 +3,9 @@
 import numpy as np
 import pandas as pd
 import pytest
+from synthetic import fit_row
 
+from yielding.analysis.records import CollapseFit, MasterCurveFit, T0Fit
 from yielding.analysis.summary import summary_markdown, summary_table
 from yielding.analysis.verdict import CRITERIA
 from yielding.io import write_parquet
@@ -15,13 +17,14 @@ THEORY = {
 }  # fmt: skip
 FITS = pd.DataFrame(
     [
-        {"scene": "near", "fit": "T0", "sigma_c": 0.54, "sigma_c_boot_err": 0.001, "beta": 1.45, "beta_boot_err": 0.05,
-         "chi2_dof": 1.2, "n_points": 6},
-        {"scene": "near", "fit": "collapse", "psi": 0.70, "psi_err": 0.01, "inv_alpha": 0.49, "inv_alpha_err": 0.02,
-         "beta": 0.70 / 0.49, "beta_err": 0.1, "sigma_c": 0.545, "sigma_c_err": 0.002, "psi_inv_alpha_corr": 0.0,
-         "S_min": 1.3, "theory_S": 40.0, "at_bound": False, "psi_window_sys": 0.05, "inv_alpha_window_sys": 0.0},
-        {"scene": "near", "fit": "master_curve", "C": 0.7, "C_err": 0.1, "C_prime": 2.5, "C_prime_err": 0.5,
-         "kappa": 0.45, "kappa_err": 0.05, "chi2": 20.0, "dof": 10, "n_points": 13},
+        fit_row(T0Fit, scene="near", fit="T0", shape="power_law", sigma_c=0.54, sigma_c_boot_err=0.001, beta=1.45,
+                beta_boot_err=0.05, chi2_dof=1.2, n_points=6),
+        fit_row(CollapseFit, scene="near", fit="collapse", psi=0.70, psi_err=0.01, inv_alpha=0.49, inv_alpha_err=0.02,
+                beta=0.70 / 0.49, beta_err=0.1, sigma_c=0.545, sigma_c_err=0.002, psi_inv_alpha_corr=0.0, S_min=1.3,
+                theory_S=40.0, at_bound=False, psi_window_sys=0.05, inv_alpha_window_sys=0.0,
+                psi_inv_alpha_window_corr=0.0),
+        fit_row(MasterCurveFit, scene="near", fit="master_curve", C=0.7, C_err=0.1, C_prime=2.5, C_prime_err=0.5,
+                kappa=0.45, kappa_err=0.05, chi2=20.0, dof=10, n_points=13, at_bound=False),
     ]
 )  # fmt: skip
 

@@ -270,10 +270,11 @@ def cmd_fit_t0(args) -> None:
     import pandas as pd
 
     from .analysis.fits import fit_t0
+    from .analysis.records import T0Fit
 
     table = pd.read_parquet(args.flowcurve)
     fit = fit_t0(table, args.gdot_min, args.gdot_max, args.sigma_min, args.sigma_max, shape=args.shape)
-    write_parquet(pd.DataFrame([{**fit, "scene": args.scene, **provenance()}]), args.out)
+    write_parquet(pd.DataFrame([{**T0Fit(**fit, scene=args.scene).to_row(), **provenance()}]), args.out)
 
 
 COLLAPSE_SELECTION = ("T_max", "sigma_min", "sigma_max", "gdot_min", "gdot_max", "min_snr")
@@ -286,6 +287,7 @@ def cmd_fit_collapse(args) -> None:
     import pandas as pd
 
     from .analysis.collapse_fit import fit_collapse, held_at, select
+    from .analysis.records import CollapseFit
 
     settings = args.settings
     selection = {k: settings[k] for k in COLLAPSE_SELECTION if k in settings}
@@ -294,8 +296,8 @@ def cmd_fit_collapse(args) -> None:
     if args.sigma_c_from:
         search |= held_at(read_parquets([args.sigma_c_from]).iloc[0])
     result, landscape = fit_collapse(select(pd.read_parquet(args.flowcurve), **selection), theory=theory, **search)
-    row = {**result, "selection": json.dumps(selection), "scene": args.scene, **provenance()}
-    write_parquet(pd.DataFrame([row]), args.out)
+    row = CollapseFit(**result, selection=json.dumps(selection), scene=args.scene).to_row()
+    write_parquet(pd.DataFrame([{**row, **provenance()}]), args.out)
     write_parquet(landscape.assign(scene=args.scene), args.landscape)
 
 
@@ -303,27 +305,30 @@ def cmd_fit_master_curve(args) -> None:
     import pandas as pd
 
     from .analysis.master_curve import fit_master_curve, master_points
+    from .analysis.records import MasterCurveFit
 
     fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
     points = master_points(pd.read_parquet(args.flowcurve), fit_T0, args.psi, args.inv_alpha)
     fit = fit_master_curve(points["x"], points["y"], points["y_err"], args.inv_alpha)
-    row = {"fit": "master_curve", **fit, "psi": args.psi, "sigma_c": float(fit_T0["sigma_c"]), "scene": args.scene}
-    write_parquet(pd.DataFrame([{**row, **provenance()}]), args.out)
+    row = MasterCurveFit("master_curve", **fit, psi=args.psi, sigma_c=float(fit_T0["sigma_c"]), scene=args.scene)
+    write_parquet(pd.DataFrame([{**row.to_row(), **provenance()}]), args.out)
 
 
 def cmd_fit_johnson_samwer(args) -> None:
     import pandas as pd
 
     from .analysis.johnson_samwer import fit_js_log, fit_js_regularised, sigma_at_gdot
+    from .analysis.records import JohnsonSamwerFit
 
     fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
     points = sigma_at_gdot(pd.read_parquet(args.flowcurve), [float(g) for g in args.gdot.split(",")])
     beta = args.psi / args.inv_alpha
-    rows = [
+    fits = [
         fit_js_log(points, float(fit_T0["sigma_c"]), args.psi, args.inv_alpha, beta),
         fit_js_regularised(points, fit_T0, args.psi, args.inv_alpha),
     ]
-    write_parquet(pd.DataFrame(rows).assign(gdot_levels=args.gdot, scene=args.scene, **provenance()), args.out)
+    rows = [JohnsonSamwerFit(**fit, gdot_levels=args.gdot, scene=args.scene).to_row() for fit in fits]
+    write_parquet(pd.DataFrame(rows).assign(**provenance()), args.out)
 
 
 def cmd_summary(args) -> None:

@@ -8,6 +8,7 @@ import pandas as pd
 
 from ..samples import spread
 from . import verdict
+from .records import CollapseFit, T0Fit, record_of
 
 Z_MAX = 2.0  # theory lies inside our uncertainty when |fit - theory| <= Z_MAX standard errors (95.45 %)
 # the same for (psi, 1/alpha) together: d2 <= D2_MAX, the region of a 2-dimensional normal law of the same
@@ -24,21 +25,21 @@ def pull(value, err, truth):
     return (value - truth) / err
 
 
-def _row(fits: pd.DataFrame, scene: str, fit: str) -> pd.Series | None:
-    rows = fits[(fits["scene"] == scene) & (fits["fit"] == fit)]
-    return rows.iloc[-1] if len(rows) else None
+def _record(fits: pd.DataFrame, scene: str, record):
+    """The scene's last row of this record's fit, as the record (None where there is none)."""
+    rows = fits[(fits["scene"] == scene) & fits["fit"].isin(record.FIT)]
+    return record.from_row(rows.iloc[-1]) if len(rows) else None
 
 
-def d2(c: pd.Series, psi: float, inv_alpha: float, window: bool = False) -> float:
+def d2(c: CollapseFit, psi: float, inv_alpha: float, window: bool = False) -> float:
     """Mahalanobis distance^2 of the theory's (psi, 1/alpha) from the collapse fit, with the
     bootstrap's errors and correlation (``window``: plus the covariance of the window's systematic
     errors, with the correlation of the variants' shifts)."""
-    d = np.array([c["psi"] - psi, c["inv_alpha"] - inv_alpha])
-    e, r = np.array([c["psi_err"], c["inv_alpha_err"]]), c["psi_inv_alpha_corr"]
+    d = np.array([c.psi - psi, c.inv_alpha - inv_alpha])
+    e, r = np.array([c.psi_err, c.inv_alpha_err]), c.psi_inv_alpha_corr
     cov = np.outer(e, e) * np.array([[1.0, r], [r, 1.0]])
     if window:
-        w, r = np.array([c.get("psi_window_sys", np.nan), c.get("inv_alpha_window_sys", np.nan)]), \
-            c.get("psi_inv_alpha_window_corr", 0.0)  # fmt: skip
+        w, r = np.array([c.psi_window_sys, c.inv_alpha_window_sys]), c.psi_inv_alpha_window_corr
         cov = cov + np.outer(w, w) * np.array([[1.0, r], [r, 1.0]])
     if not np.isfinite(cov).all() or not np.linalg.det(cov) > 0:
         return float("nan")  # no spread: the replicas all sat at one point (a corner of the box)
@@ -60,25 +61,26 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
         row = {"scene": scene, "theory_psi": th["psi"], "theory_inv_alpha": th["inv_alpha"], "theory_beta": beta_th,
                "paper_sigma_c": th.get("paper", {}).get("sigma_c", np.nan),
                "paper_beta": th.get("paper", {}).get("beta", np.nan)}  # fmt: skip
-        t0 = _row(fits, scene, "T0")
+        t0 = _record(fits, scene, T0Fit)
         if t0 is not None:
-            row.update(sigma_c_T0=t0["sigma_c"], sigma_c_T0_err=t0["sigma_c_boot_err"], beta_T0=t0["beta"],
-                       beta_T0_err=t0["beta_boot_err"], T0_chi2_dof=t0["chi2_dof"],
-                       T0_n_points=t0["n_points"], T0_shape=t0.get("shape", "power_law"))  # fmt: skip
+            row.update(sigma_c_T0=t0.sigma_c, sigma_c_T0_err=t0.sigma_c_boot_err, beta_T0=t0.beta,
+                       beta_T0_err=t0.beta_boot_err, T0_chi2_dof=t0.chi2_dof, T0_n_points=t0.n_points,
+                       T0_shape=t0.shape)  # fmt: skip
             row.update(spread(fits, scene))
             samples = row["beta_spread"] if np.isfinite(row["beta_spread"]) else 0.0
-            row.update(beta_T0_z=pull(t0["beta"], np.hypot(t0["beta_boot_err"], samples), beta_th))
-        c = _row(fits, scene, "collapse")
+            row.update(beta_T0_z=pull(t0.beta, np.hypot(t0.beta_boot_err, samples), beta_th))
+        c = _record(fits, scene, CollapseFit)
         if c is not None:
-            free = not c["at_bound"]  # a fit at the edge of its box constrains nothing: no pull
-            for key, truth in (("psi", th["psi"]), ("inv_alpha", th["inv_alpha"]), ("beta", beta_th)):
-                z = pull(c[key], c[f"{key}_err"], truth) if free else np.nan
-                row.update({key: c[key], f"{key}_err": c[f"{key}_err"], f"{key}_z": z})
-            row.update(sigma_c_collapse=c["sigma_c"], sigma_c_collapse_err=c["sigma_c_err"], S_min=c["S_min"],
-                       theory_S=c.get("theory_S", np.nan), collapse_at_bound=bool(c["at_bound"]),
-                       theory_d2=d2(c, th["psi"], th["inv_alpha"]),
-                       psi_window_sys=c.get("psi_window_sys", np.nan),
-                       inv_alpha_window_sys=c.get("inv_alpha_window_sys", np.nan),
+            free = not c.at_bound  # a fit at the edge of its box constrains nothing: no pull
+            for key, value, err, truth in ((("psi", c.psi, c.psi_err, th["psi"]),
+                                            ("inv_alpha", c.inv_alpha, c.inv_alpha_err, th["inv_alpha"]),
+                                            ("beta", c.beta, c.beta_err, beta_th))):  # fmt: skip
+                z = pull(value, err, truth) if free else np.nan
+                row.update({key: value, f"{key}_err": err, f"{key}_z": z})
+            row.update(sigma_c_collapse=c.sigma_c, sigma_c_collapse_err=c.sigma_c_err, S_min=c.S_min,
+                       theory_S=c.theory_S, collapse_at_bound=bool(c.at_bound),
+                       theory_d2=d2(c, th["psi"], th["inv_alpha"]), psi_window_sys=c.psi_window_sys,
+                       inv_alpha_window_sys=c.inv_alpha_window_sys,
                        theory_d2_window=d2(c, th["psi"], th["inv_alpha"], window=True))  # fmt: skip
         out.append(row)
     table = pd.DataFrame(out)
@@ -99,14 +101,14 @@ def constants(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
         **JS_FORMS,
     }
     for (scene, fit), rows in fits[fits["fit"].isin(list(forms))].groupby(["scene", "fit"], sort=False):
-        r = rows.iloc[-1]
+        r = record_of(rows.iloc[-1])
         label, keys = forms[fit]
         paper = theory.get(scene, {}).get("paper", {}).get(PAPER_KEYS.get(fit, fit), {})
         row = {"scene": scene, "fit": fit, "form": label}
         for k in keys:
-            row.update({k: r[k], f"{k}_err": r[f"{k}_err"], f"paper_{k}": paper.get(k, np.nan)})
-        row.update(chi2_dof=r["chi2"] / r["dof"] if r["dof"] > 0 else np.nan, n_points=r["n_points"],
-                   at_bound=bool(r.get("at_bound", False)))  # fmt: skip
+            row.update({k: getattr(r, k), f"{k}_err": getattr(r, f"{k}_err"), f"paper_{k}": paper.get(k, np.nan)})
+        row.update(chi2_dof=r.chi2 / r.dof if r.dof > 0 else np.nan, n_points=r.n_points,
+                   at_bound=bool(r.at_bound))  # fmt: skip
         out.append(row)
     return pd.DataFrame(out)
 
