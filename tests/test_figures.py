@@ -1,11 +1,13 @@
-"""Figure functions on synthetic tables: Fig. 4's effective-beta inset."""
+"""Figure functions on synthetic tables: Fig. 4's effective-beta inset, drawn from its fit."""
 
 import numpy as np
 import pandas as pd
 from synthetic import collapsing_curves, flow_table
 
+from yielding.analysis.collapse_measure import flow_collapse_fits
 from yielding.analysis.fits import fit_t0
-from yielding.figures import FIGURES
+from yielding.analysis.records import FlowCollapseFit
+from yielding.figure_kinds import KINDS
 from yielding.io import write_parquet
 
 
@@ -18,10 +20,13 @@ def test_flow_collapse_draws_the_effective_beta_inset(tmp_path):
     hot = collapsing_curves(rng, psi=0.71, inv_alpha=0.5, sigma_c=0.8, temps=(1e-4, 3e-4))
     table = pd.concat([cold, hot], ignore_index=True)
     write_parquet(table, tmp_path / "flow.parquet")
-    write_parquet(pd.DataFrame([fit_t0(table, n_boot=10)]), tmp_path / "fit.parquet")
+    fit = fit_t0(table, n_boot=10)
+    write_parquet(pd.DataFrame([fit]), tmp_path / "fit.parquet")
+    rows = flow_collapse_fits(table, fit["sigma_c"], 0.75, 0.5, dsigma=[5e-5, 5e-3])
+    write_parquet(pd.DataFrame([FlowCollapseFit(**r).to_row() for r in rows]), tmp_path / "measure.parquet")
     spec = {"kind": "flow_collapse", "scenes": ["s"], "psi": 0.75, "inv_alpha": 0.5, "effective_beta": [5e-5, 5e-3]}
-    FIGURES["flow_collapse"]("fig04_test", spec, [str(tmp_path / "flow.parquet"), str(tmp_path / "fit.parquet")],
-                             str(tmp_path / "fig04_test.pdf"))  # fmt: skip
+    inputs = [str(tmp_path / name) for name in ("flow.parquet", "measure.parquet", "fit.parquet")]
+    KINDS["flow_collapse"].draw("fig04_test", spec, inputs, str(tmp_path / "fig04_test.pdf"))
     numbers = pd.read_parquet(tmp_path / "fig04_test.parquet")
     inset = numbers[numbers["kind"] == "collapse_effective_beta"]
     assert len(inset) == len(hot) and (tmp_path / "fig04_test.png").stat().st_size > 0

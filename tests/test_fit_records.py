@@ -10,6 +10,7 @@ import pytest
 from synthetic import collapsing_curves, power_law_T0
 
 from yielding.analysis.collapse_fit import fit_collapse, select
+from yielding.analysis.collapse_measure import flow_collapse_fits
 from yielding.analysis.fits import fit_t0
 from yielding.analysis.johnson_samwer import fit_js_log, fit_js_regularised, js_log
 from yielding.analysis.master_curve import fit_master_curve, master_y
@@ -17,6 +18,7 @@ from yielding.analysis.records import (
     BY_FIT,
     RECORDS,
     CollapseFit,
+    FlowCollapseFit,
     JohnsonSamwerFit,
     MasterCurveFit,
     T0Fit,
@@ -44,11 +46,14 @@ def records() -> list:
                            "sigma_err": 1e-4})  # fmt: skip
     fit_T0 = pd.Series({"sigma_c": 0.5, "beta": 1.5, "A": 2.0, "gdot_max": 0.1})
     js = [fit_js_log(points, 0.5, 0.75, 0.5, 1.5), fit_js_regularised(points, fit_T0, 0.75, 0.5)]
+    table = pd.concat([cold, hot], ignore_index=True)
+    measures = flow_collapse_fits(table, t0["sigma_c"], 0.75, 0.5, [(1.0, 0.6)], [0.01, 0.2])
     return [
         T0Fit(**t0, scene="s"),
         CollapseFit(**collapse, selection="{}", scene="s"),
         MasterCurveFit("master_curve", **master, psi=0.75, sigma_c=0.5, scene="s"),
         *(JohnsonSamwerFit(**fit, gdot_levels="0.002,0.008,0.032", scene="s") for fit in js),
+        *(FlowCollapseFit(**row, scene="s") for row in measures),
     ]
 
 

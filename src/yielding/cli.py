@@ -331,6 +331,25 @@ def cmd_fit_johnson_samwer(args) -> None:
     write_parquet(pd.DataFrame(rows).assign(**provenance()), args.out)
 
 
+def cmd_fit_flow_collapse(args) -> None:
+    import pandas as pd
+
+    from .analysis.collapse_measure import flow_collapse_fits
+    from .analysis.records import FlowCollapseFit
+
+    spec, table = args.spec, pd.read_parquet(args.flowcurve)
+    if spec.get("sigma_c", "fit") != "fit":
+        sigma_c = float(spec["sigma_c"])
+    elif args.fit_t0:
+        sigma_c = pd.read_parquet(args.fit_t0).iloc[0]["sigma_c"]
+    else:
+        raise cfg.ConfigError("--fit-t0: sigma_c = 'fit' (the --spec's) takes sigma_c from a T = 0 fit; none given")
+    extra = [(c["psi"], c["inv_alpha"]) for c in spec.get("extra_collapses", [])]
+    rows = flow_collapse_fits(table, sigma_c, spec["psi"], spec["inv_alpha"], extra, spec.get("effective_beta"))
+    table = pd.DataFrame([FlowCollapseFit(**row, scene=args.scene).to_row() for row in rows])
+    write_parquet(table.assign(**provenance()), args.out)
+
+
 def cmd_summary(args) -> None:
     import pandas as pd
 
@@ -343,12 +362,12 @@ def cmd_summary(args) -> None:
 
 
 def cmd_figure(args) -> None:
-    from .figures import FIGURES
+    from .figure_kinds import KINDS
 
     spec = args.spec
-    if spec.get("kind") not in FIGURES:
-        raise cfg.ConfigError(f"--spec: kind = {spec.get('kind')!r}; one of {sorted(FIGURES)}")
-    FIGURES[spec["kind"]](args.name, spec, args.inputs, args.out)
+    if spec.get("kind") not in KINDS:
+        raise cfg.ConfigError(f"--spec: kind = {spec.get('kind')!r}; one of {sorted(KINDS)}")
+    KINDS[spec["kind"]].draw(args.name, spec, args.inputs, args.out)
 
 
 def cmd_exponents(args) -> None:
@@ -752,6 +771,16 @@ def _fit_commands(sub) -> None:
         p.add_argument("--scene", default="", metavar="NAME")
         p.add_argument("--out", required=True, metavar="OUT.parquet")
         p.set_defaults(func=func)
+
+    p = sub.add_parser(
+        "fit-flow-collapse", help="the collapse measure S at a flow_collapse figure's exponents, its effective beta"
+    )
+    p.add_argument("flowcurve", metavar="FLOW.parquet")
+    p.add_argument("--spec", required=True, type=_json_object, metavar="JSON", help="the figure's config entry")
+    p.add_argument("--fit-t0", default="", metavar="T0.parquet", help="the T = 0 fit (for sigma_c: fit)")
+    p.add_argument("--scene", default="", metavar="NAME")
+    p.add_argument("--out", required=True, metavar="OUT.parquet")
+    p.set_defaults(func=cmd_fit_flow_collapse)
 
     p = sub.add_parser("summary", help="every scene's fitted exponents against the theory, as Parquet and Markdown")
     p.add_argument("fits", nargs="*", metavar="FIT.parquet", help="fit tables (T0, collapse, master_curve, ...)")

@@ -13,7 +13,9 @@ import re
 import jsonschema
 import numpy as np
 
+from .checks import ordered
 from .errors import ConfigError
+from .figure_kinds import check_figures
 from .keys import fmt
 from .models import MODELS
 from .scenes import Point, grid_values, model_defaults, variants
@@ -150,13 +152,6 @@ def check_finite(node, path: str = "") -> None:
         raise ConfigError(f"config key {path} = {node!r}: must be a finite number")
 
 
-def _ordered(spec: dict, where: str, low: str, high: str) -> None:
-    if low in spec and high in spec and not spec[low] < spec[high]:
-        raise ConfigError(
-            f"config key {where}.{low} = {spec[low]!r}, {where}.{high} = {spec[high]!r}: must be {low} < {high}"
-        )
-
-
 def check(config: dict) -> None:
     """What the schema cannot say; raises :class:`ConfigError` naming the key and value."""
     check_finite(config)
@@ -172,7 +167,7 @@ def check(config: dict) -> None:
             )
         _unique_formatted(grid_values(scene[drive]), f"scenes.{name}.{drive}")
         for low, high in (("gdot_min", "gdot_max"), ("sigma_min", "sigma_max")):
-            _ordered(scene.get("fit_T0", {}), f"scenes.{name}.fit_T0", low, high)
+            ordered(scene.get("fit_T0", {}), f"scenes.{name}.fit_T0", low, high)
         for key, value, why in model.check_params(scene["params"]):
             raise ConfigError(f"config key scenes.{name}.params.{key} = {value!r}: {why}")
         if scene.get("threads", 1) != 1 and not model.USES_FFT:
@@ -181,29 +176,7 @@ def check(config: dict) -> None:
                 "FFTs to thread (1 only)"
             )
         _check_samples(scene, name)
-    for fig, spec in config["figures"].items():
-        if spec["kind"] == "collapse_quality":
-            for low, high in (("gdot_min", "gdot_max"), ("sigma_min", "sigma_max")):
-                _ordered(spec, f"figures.{fig}", low, high)
-        for i, scene in enumerate(spec["scenes"]):
-            if scene not in scenes:
-                raise ConfigError(
-                    f"config key figures.{fig}.scenes[{i}] = {scene!r}: no such scene (scenes: {sorted(scenes)})"
-                )
-        scene = scenes[spec["scenes"][0]]
-        temps = scene["temperatures"]
-        where = f"figures.{fig}.scenes[0] = {spec['scenes'][0]!r}"
-        if spec["kind"] == "flow_collapse":
-            if not any(T > 0 for T in temps):
-                raise ConfigError(f"config key {where}: a collapse needs temperatures > 0, the scene has {temps}")
-            if spec.get("sigma_c", "fit") == "fit" and 0 not in temps:
-                raise ConfigError(f"config key {where}: sigma_c = 'fit' needs T = 0 in the scene's temperatures")
-        if spec["kind"] == "trajectory":
-            if scene["model"] != "pt" or temps != [0] or scene["params"]["a"] != 0:
-                raise ConfigError(
-                    f"config key {where}: a trajectory figure draws a pt scene with temperatures [0], a = 0"
-                )
-    _check_analysis_figures(config)
+    check_figures(config)
     variants(config, validate)  # the study's variants are scenes: each is checked as one
     if config.get("finite_size", {}).get("families"):
         from .analysis.finite_size import families
@@ -221,42 +194,6 @@ def _check_samples(scene: dict, name: str) -> None:
         raise ConfigError(f"{where}: the {scene['model']} model has no quenched disorder (no disorder_seed)")
     if 0 not in scene["temperatures"]:
         raise ConfigError(f"{where}: the samples rerun the T = 0 points, and the scene has none")
-
-
-def _check_analysis_figures(config: dict) -> None:
-    """The scenes of the analysis figures have what their fits need; each fit has one figure."""
-    shown = {}
-    for fig, spec in config["figures"].items():
-        kind = spec["kind"]
-        for key in ("psi_range", "inv_alpha_range", "effective_beta"):
-            lo, hi = spec.get(key, (1, 2))
-            if not 0 < lo < hi:
-                raise ConfigError(f"config key figures.{fig}.{key} = {spec[key]!r}: needs 0 < low < high")
-        if (
-            kind == "flow_collapse"
-            and "effective_beta" in spec
-            and 0 not in config["scenes"][spec["scenes"][0]]["temperatures"]
-        ):
-            raise ConfigError(f"config key figures.{fig}.effective_beta: needs T = 0 in the scene's temperatures")
-        if kind not in ("collapse_quality", "js_form", "master_curve"):
-            continue
-        for i, name in enumerate(spec["scenes"]):
-            temps = config["scenes"][name]["temperatures"]
-            where = f"figures.{fig}.scenes[{i}] = {name!r}"
-            hot = sorted(T for T in temps if T > 0)
-            if kind == "collapse_quality" and len(hot) < 2:
-                raise ConfigError(
-                    f"config key {where}: a collapse fit needs 2 or more temperatures > 0, the scene has {temps}"
-                )
-            if kind != "collapse_quality" and (0 not in temps or not hot):
-                raise ConfigError(f"config key {where}: a {kind} figure needs T = 0 and T > 0, the scene has {temps}")
-            if kind != "collapse_quality" and "theory" not in config["scenes"][name]:
-                raise ConfigError(
-                    f"config key {where}: a {kind} figure scales with the scene's theory, and it has none"
-                )
-            if kind != "master_curve" and (kind, name) in shown:
-                raise ConfigError(f"config key {where}: figure {shown[kind, name]} already fits this scene ({kind})")
-            shown[kind, name] = fig
 
 
 def point_arguments(config: dict, p: Point, with_accuracy: bool = True) -> list[str]:

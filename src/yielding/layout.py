@@ -7,6 +7,7 @@ so the same function names a rule's output pattern and the file one job writes:
     points/SCENE/T=T/DRIVE=VALUE.parquet     one steady-state point (states/ the same, .npz)
     flowcurves/SCENE.parquet                 a scene's points gathered
     fits/SCENE/NAME.parquet                  a scene's fit (T0, collapse, master_curve, ...)
+    fits/SCENE/FIG.parquet                   a figure's own fit of its scene (a flow_collapse's S)
     figures/NAME.{pdf,png,parquet}           a figure and its numbers
     trajectories/FIG/gdot=VALUE.parquet      the trajectory figure's runs
     checkpoints/SCENE/T=T/DRIVE=VALUE.npz    a running point's checkpoint
@@ -42,6 +43,11 @@ def flowcurve(results, scene) -> str:
 
 def fit(results, scene, name) -> str:
     return f"{results}/fits/{scene}/{name}.parquet"
+
+
+def figure_fit(results, scene, fig) -> str:
+    """The fit that takes a figure's own settings (a flow_collapse figure's S and effective beta)."""
+    return fit(results, scene, fig)
 
 
 def figure(results, name, ext="pdf") -> str:

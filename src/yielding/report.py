@@ -8,10 +8,12 @@ from pathlib import Path
 import pandas as pd
 
 from . import layout
+from .analysis.records import record_of
 from .analysis.summary import plus_minus, summary_markdown
 from .analysis.verdict import criteria_text, verdict_markdown
 from .config import load_schema
 from .errors import Refused
+from .figure_kinds import KINDS
 
 IMAGES = "results_figures"  # the gallery's images, in a folder beside the page
 GROUPS = [("accuracy", "Accuracy (every model, key `accuracy`)"), ("pt_params", "Prandtl-Tomlinson (`model: pt`)"),
@@ -196,23 +198,14 @@ def _study_section(path: Path) -> list[str]:
             study[cols].to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
 
 
-def measured(numbers, fits) -> str:
-    """What a figure measured, from its numbers (the S of each collapse panel) and its scenes'
-    fits (the T = 0 fit's sigma_c and beta, the free collapse fit's psi and 1/alpha)."""
+def measured(kind: str, inputs: list[str]) -> str:
+    """What a figure measured: each row, among the fit tables of its ``inputs``, of the records its
+    kind reports (:attr:`yielding.figure_kinds.FigureKind.reports`): a flow_collapse figure's S
+    and effective beta, the T = 0 fit's sigma_c and beta, the free collapse fit's psi and 1/alpha."""
+    reported = {name for record in KINDS[kind].reports for name in record.FIT}
     parts = []
-    table = pd.read_parquet(numbers)
-    if {"S", "panel", "kind"} <= set(table.columns):  # the collapse panels of a flow_collapse figure
-        for (panel, kind), rows in table.dropna(subset=["S"]).groupby(["panel", "kind"]):
-            parts.append(f"({panel}) {kind}: S = {rows['S'].iloc[0]:.3g}")
-    for path in fits:
-        fit = pd.read_parquet(path).iloc[0]
-        if fit["fit"] == "T0":
-            beta = f"beta = {fit['beta']:.3g} +- {fit['beta_boot_err']:.2g}" if fit["shape"] != "flat" else "flat"
-            parts.append(
-                f"{fit['scene']} T = 0: sigma_c = {fit['sigma_c']:.4g} +- {fit['sigma_c_boot_err']:.2g}, {beta}"
-            )
-        elif fit["fit"] == "collapse":
-            psi = f"psi = {fit['psi']:.3g} +- {fit['psi_err']:.2g}"
-            inv_alpha = f"1/alpha = {fit['inv_alpha']:.3g} +- {fit['inv_alpha_err']:.2g}"
-            parts.append(f"{fit['scene']} free collapse: {psi}, {inv_alpha}, S_min = {fit['S_min']:.3g}")
+    for path in inputs:
+        table = pd.read_parquet(path)
+        if "fit" in table:
+            parts += [record_of(row).describe() for _, row in table.iterrows() if row["fit"] in reported]
     return "; ".join(parts)

@@ -1,28 +1,6 @@
-# Helpers of the analysis rules (fits, figures, summary): which fits a figure draws and with
-# which settings, the report's captions, and what the summary gathers.
-
-
-# The fit tables each analysis figure draws, after its scene's flow curve; the fits take their
-# settings from the figure that shows them (config.check allows one figure per scene and fit).
-FIGURE_FITS = {
-    "collapse_quality": ["collapse", "collapse_landscape"],
-    "js_form": ["T0", "johnson_samwer"],
-    "master_curve": ["T0", "master_curve"],
-}
-
-
-def scene_fits(kind, scene):
-    """The fit tables of one scene that a figure of this kind draws."""
-    return [layout.fit(RESULTS, scene, name) for name in FIGURE_FITS[kind]]
-
-
-def analysis_inputs(spec):
-    """Flow curve and fit tables of each scene of an analysis figure, scene by scene."""
-    return [
-        path
-        for scene in spec["scenes"]
-        for path in [layout.flowcurve(RESULTS, scene)] + scene_fits(spec["kind"], scene)
-    ]
+# Helpers of the analysis rules (fits, figures, summary): which settings a scene's fits take
+# from the figure that shows them (its kind's record, yielding.figure_kinds, says which fits it
+# draws), the report's captions, and what the summary gathers.
 
 
 def analysis_figure(kind, scene):
@@ -47,20 +25,15 @@ def figure_settings(spec):
 
 def figure_labels(wildcards, input, output):
     """The report's labels of a figure, read when the report is made: what the paper claims,
-    what the run measured (from the figure's numbers and its fits).
+    what the run measured (the fits among its inputs that its kind reports).
     """
     from yielding.report import measured
 
     spec = figure_spec(wildcards.fig)
-    fits = [
-        f
-        for f in input
-        if f.startswith(f"{RESULTS}/fits/") and not f.endswith("_landscape.parquet")
-    ]
     return {
         "figure": wildcards.fig,
         "paper": spec.get("claim", ""),
-        "measured": measured(output.numbers, fits),
+        "measured": measured(spec["kind"], list(input)),
     }
 
 
@@ -94,11 +67,18 @@ def js_levels(wildcards):
 
 
 def figure_files(wildcards):
-    """The tables a figure draws: an analysis figure's fits, or its scene's flow curve and T = 0 fit."""
+    """The tables a figure draws, in the order its kind reads them."""
     spec = figure_spec(wildcards.fig)
-    if spec["kind"] in FIGURE_FITS:
-        return analysis_inputs(spec)
-    return figure_inputs(wildcards)
+    return ykinds.KINDS[spec["kind"]].inputs(
+        RESULTS, wildcards.fig, spec, config["scenes"]
+    )
+
+
+def flow_collapse_t0_input(wildcards):
+    """The T = 0 fit a flow_collapse figure's fit takes sigma_c from (sigma_c: fit), else none."""
+    if figure_spec(wildcards.fig).get("sigma_c", "fit") == "fit":
+        return layout.fit(RESULTS, wildcards.scene, "T0")
+    return []
 
 
 # What each kind of figure shows: the schema's description of `kind`, one "kind: what" per clause.
@@ -134,25 +114,23 @@ def summary_fits(wildcards):
         if "theory" in spec and 0 in spec["temperatures"]
     ]
     shown = [
-        path
+        layout.fit(RESULTS, scene, name)
         for spec in config["figures"].values()
-        if spec["kind"] in FIGURE_FITS
         for scene in spec["scenes"]
-        for path in scene_fits(spec["kind"], scene)
-        if not path.endswith("_landscape.parquet")
+        for name in ykinds.KINDS[spec["kind"]].fits
     ]
     return list(dict.fromkeys(t0 + ysamples.sample_files(config, RESULTS) + shown))
 
 
 def paper_figures():
-    """{figure: {scenes, caption, claim, cause}} of the figures the summary judges: all but the
-    free collapse fits' (collapse_quality), which are this workflow's, not the paper's.
+    """{figure: {scenes, caption, claim, cause}} of the figures the summary judges: those of the
+    judged kinds (not the free collapse fits', which are this workflow's, not the paper's).
     """
     keys = ("scenes", "caption", "claim", "cause")
     return {
         name: {k: spec[k] for k in keys if k in spec}
         for name, spec in config["figures"].items()
-        if spec["kind"] != "collapse_quality"
+        if ykinds.KINDS[spec["kind"]].judged
     }
 
 

@@ -16,6 +16,7 @@ import dataclasses  # noqa: E402
 import jsonschema  # noqa: E402
 import yielding.analysis.finite_size as yfinite  # noqa: E402
 import yielding.config as ycfg  # noqa: E402
+import yielding.figure_kinds as ykinds  # noqa: E402
 import yielding.layout as layout  # noqa: E402
 import yielding.samples as ysamples  # noqa: E402
 import yielding.study as ystudy  # noqa: E402
@@ -129,25 +130,6 @@ def figure_spec(fig):
             f"figure {fig!r} is not in the config; its figures: {', '.join(config['figures'])}"
         )
     return config["figures"][fig]
-
-
-def trajectory_files(fig):
-    scene = config["scenes"][figure_spec(fig)["scenes"][0]]
-    return [
-        layout.trajectory(RESULTS, fig, ycfg.fmt(g))
-        for g in ycfg.grid_values(scene["gdot"])
-    ]
-
-
-def figure_inputs(wildcards):
-    spec = figure_spec(wildcards.fig)
-    scene = spec["scenes"][0]
-    if spec["kind"] == "trajectory":
-        return trajectory_files(wildcards.fig)
-    inputs = [layout.flowcurve(RESULTS, scene)]
-    if 0 in config["scenes"][scene]["temperatures"]:
-        inputs.append(layout.fit(RESULTS, scene, "T0"))
-    return inputs
 
 
 def all_figures():

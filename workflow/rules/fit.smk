@@ -1,4 +1,5 @@
-# The T = 0 fit gdot = A (sigma - sigma_c)^beta of each scene.
+# The T = 0 fit gdot = A (sigma - sigma_c)^beta of each scene, the fits the analysis figures
+# draw, and each flow_collapse figure's own (S at its exponents, its effective beta).
 
 
 rule fit_t0:
@@ -72,4 +73,22 @@ rule fit_johnson_samwer:
         levels=js_levels,
     shell:
         "python -m yielding fit-johnson-samwer {input.flow} {input.t0} {params.theory} --gdot={params.levels}"
+        " --scene {wildcards.scene} --out {output} 2> {log}"
+
+
+rule fit_flow_collapse:
+    input:
+        flow=layout.flowcurve(RESULTS, "{scene}"),
+        t0=flow_collapse_t0_input,
+    output:
+        layout.figure_fit(RESULTS, "{scene}", "{fig}"),
+    log:
+        layout.log(RESULTS, "fit_flow_collapse", "{scene}/{fig}"),
+    conda:
+        "../envs/yielding.yaml"
+    params:
+        spec=lambda w: json.dumps(figure_spec(w.fig)),
+        t0=lambda w, input: f"--fit-t0 {input.t0}" if input.t0 else "",
+    shell:
+        "python -m yielding fit-flow-collapse {input.flow} --spec {params.spec:q} {params.t0}"
         " --scene {wildcards.scene} --out {output} 2> {log}"

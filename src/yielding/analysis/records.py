@@ -5,6 +5,7 @@ declared here once (the fits return plain dicts, which a record checks when it i
     CollapseFit       fits/SCENE/collapse.parquet        the free (psi, 1/alpha, sigma_c) of the measure S
     MasterCurveFit    fits/SCENE/master_curve.parquet    y = [C^-1 ln(C'/x^kappa + 1)]^(1/alpha)
     JohnsonSamwerFit  fits/SCENE/johnson_samwer.parquet  the log and the regularised form, a row each
+    FlowCollapseFit   fits/SCENE/FIG.parquet             S at a flow_collapse figure's exponents, beta_eff
 
 A table on disk has a record's columns and the provenance columns after them
 (:func:`yielding.io.provenance`). A field with a default is one an older table may lack.
@@ -186,7 +187,34 @@ class JohnsonSamwerFit(Record):
     scene: str = ""
 
 
-RECORDS = (T0Fit, CollapseFit, MasterCurveFit, JohnsonSamwerFit)
+@dataclasses.dataclass(frozen=True)
+class FlowCollapseFit(Record):
+    """What a flow_collapse figure draws beside its data (:mod:`yielding.analysis.collapse_measure`),
+    a row per collapse: ``collapse`` (the figure's exponents), ``extra`` (each of its
+    extra_collapses, in order) with the measure S at (psi, 1/alpha, sigma_c), NaN where the curves
+    do not overlap; ``effective_beta``: beta_eff of the T = 0 points over [dsigma_min, dsigma_max]
+    of sigma - sigma_c, psi = beta_eff / alpha (S not measured)."""
+
+    FIT = ("flow_collapse",)
+    fit: str
+    collapse: str
+    psi: float
+    inv_alpha: float
+    sigma_c: float
+    S: float = NAN
+    beta_eff: float = NAN
+    beta_eff_err: float = NAN
+    dsigma_min: float = NAN
+    dsigma_max: float = NAN
+    scene: str = ""
+
+    def describe(self) -> str:
+        if self.collapse == "effective_beta":
+            return f"effective beta = {self.beta_eff:.3g} +- {self.beta_eff_err:.2g}"
+        return f"{self.collapse}: S = {self.S:.3g} at psi = {self.psi:.4g}, 1/alpha = {self.inv_alpha:.4g}"
+
+
+RECORDS = (T0Fit, CollapseFit, MasterCurveFit, JohnsonSamwerFit, FlowCollapseFit)
 BY_FIT = {name: record for record in RECORDS for name in record.FIT}
 
 

@@ -5,9 +5,8 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.collapse import collapse
-from ..analysis.collapse_fit import PENALTY, measure, overlap_minimum, select
-from ..analysis.fits import effective_beta, sigma_T0
-from ..errors import Refused
+from ..analysis.fits import sigma_T0
+from ..analysis.records import FlowCollapseFit
 from .output import save, temperature_colors
 
 TITLES = {"lin": "flow curves", "log": "flow curves, log-lin", "collapse": "collapse"}
@@ -69,28 +68,15 @@ def _collapse_panel(ax, table, sigma_c, psi, inv_alpha, colors, fontsize=10) -> 
     return scaled
 
 
-def collapse_S(table: pd.DataFrame, sigma_c: float, psi: float, inv_alpha: float) -> float:
-    """The collapse measure S (:func:`yielding.analysis.collapse_fit.measure`) of the flowing
-    T > 0 points at these exponents and sigma_c, or NaN where the curves do not overlap enough."""
-    try:
-        c = select(table)
-    except Refused:
-        return float("nan")
-    S, _ = measure(c, psi, inv_alpha, sigma_c, overlap_minimum(c))
-    return S if S < PENALTY else float("nan")
-
-
-def _effective_beta_inset(ax, table, sigma_c, inv_alpha, dsigma, colors) -> pd.DataFrame:
-    """Inset: the collapse with beta fitted over ``dsigma`` = [low, high] of sigma - sigma_c at T = 0,
-    alpha kept and ``psi = beta / alpha`` (Fig. 4)."""
-    eff = effective_beta(table, sigma_c, *dsigma)
-    psi = eff["beta_eff"] * inv_alpha
+def _effective_beta_inset(ax, table, eff: FlowCollapseFit, colors) -> pd.DataFrame:
+    """Inset: the collapse at the effective beta of the T = 0 points over [dsigma_min, dsigma_max] of
+    sigma - sigma_c, alpha kept and ``psi = beta_eff / alpha`` (Fig. 4)."""
     inset = ax.inset_axes([0.55, 0.08, 0.42, 0.42])
-    scaled = _collapse_panel(inset, table, sigma_c, psi, inv_alpha, colors, fontsize=6)
+    scaled = _collapse_panel(inset, table, eff.sigma_c, eff.psi, eff.inv_alpha, colors, fontsize=6)
     inset.tick_params(labelsize=6)
-    inset.set_title(rf"$\beta_{{eff}}$ = {eff['beta_eff']:.3g} ± {eff['beta_eff_err']:.2g} over "
-                    f"[{dsigma[0]:g}, {dsigma[1]:g}]", fontsize=6)  # fmt: skip
-    return scaled.assign(kind="collapse_effective_beta", beta_eff=eff["beta_eff"], psi=psi)
+    inset.set_title(rf"$\beta_{{eff}}$ = {eff.beta_eff:.3g} ± {eff.beta_eff_err:.2g} over "
+                    f"[{eff.dsigma_min:g}, {eff.dsigma_max:g}]", fontsize=6)  # fmt: skip
+    return scaled.assign(kind="collapse_effective_beta", beta_eff=eff.beta_eff, psi=eff.psi)
 
 
 def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
@@ -100,12 +86,16 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     with ``effective_beta``, an inset at the effective beta of the T = 0 points (Fig. 4); then one
     more collapse panel for each of ``extra_collapses`` (Fig. 5's wrong exponents).
 
-    ``inputs``: the scene's flow-curve table, then (optionally) its T = 0 fit.
+    ``inputs``: the scene's flow-curve table, the figure's fit (:class:`FlowCollapseFit`: sigma_c,
+    S of each collapse, the effective beta), then (optionally) the scene's T = 0 fit.
     """
     table = pd.read_parquet(inputs[0])
-    fit = pd.read_parquet(inputs[1]).iloc[0] if len(inputs) > 1 else None
-    sigma_c = fit["sigma_c"] if spec.get("sigma_c", "fit") == "fit" else float(spec["sigma_c"])
-    psi, inv_alpha = spec["psi"], spec["inv_alpha"]
+    rows = [FlowCollapseFit.from_row(r) for _, r in pd.read_parquet(inputs[1]).iterrows()]
+    fit = pd.read_parquet(inputs[2]).iloc[0] if len(inputs) > 2 else None
+    main = next(r for r in rows if r.collapse == "collapse")
+    extras = [r for r in rows if r.collapse == "extra"]
+    effective = [r for r in rows if r.collapse == "effective_beta"]
+    sigma_c = main.sigma_c
     extra = spec.get("extra_collapses", [])
     panels = spec.get("panels", ["log", "collapse"]) + ["extra"] * len(extra)
     colors = temperature_colors(table["T"])
@@ -113,17 +103,14 @@ def flow_collapse(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     numbers = []
     for label, (ax, panel) in zip("abcdef", zip(axes[0], panels, strict=True), strict=False):
         if panel in ("collapse", "extra"):
-            if panel == "extra":
-                other = extra.pop(0)
-                p, ia, what = other["psi"], other["inv_alpha"], other.get("title", "collapse")
-            else:
-                p, ia, what = psi, inv_alpha, "collapse"
-            S = collapse_S(table, sigma_c, p, ia)
+            shown = main if panel == "collapse" else extras.pop(0)
+            what = "collapse" if panel == "collapse" else extra.pop(0).get("title", "collapse")
+            p, ia, S = shown.psi, shown.inv_alpha, shown.S
             parts = [_collapse_panel(ax, table, sigma_c, p, ia, colors).assign(S=S)]
             ax.legend(fontsize=7)
             title = rf"{what}, $\psi$ = {p:.4g}, $1/\alpha$ = {ia:.4g}, $\sigma_c$ = {sigma_c:.4f}: S = {S:.3g}"
-            if panel == "collapse" and "effective_beta" in spec:
-                parts.append(_effective_beta_inset(ax, table, sigma_c, inv_alpha, spec["effective_beta"], colors))
+            if panel == "collapse" and effective:
+                parts.append(_effective_beta_inset(ax, table, effective[0], colors))
         else:
             parts = _flow_panel(ax, table, fit, sigma_c, colors, log=panel == "log")
             title = TITLES[panel]
