@@ -346,8 +346,8 @@ def cmd_fit_flow_collapse(args) -> None:
         raise cfg.ConfigError("--fit-t0: sigma_c = 'fit' (the --spec's) takes sigma_c from a T = 0 fit; none given")
     extra = [(c["psi"], c["inv_alpha"]) for c in spec.get("extra_collapses", [])]
     rows = flow_collapse_fits(table, sigma_c, spec["psi"], spec["inv_alpha"], extra, spec.get("effective_beta"))
-    table = pd.DataFrame([FlowCollapseFit(**row, scene=args.scene).to_row() for row in rows])
-    write_parquet(table.assign(**provenance()), args.out)
+    out = pd.DataFrame([FlowCollapseFit(**row, scene=args.scene).to_row() for row in rows])
+    write_parquet(out.assign(**provenance()), args.out)
 
 
 def cmd_summary(args) -> None:
