@@ -25,6 +25,7 @@ import numpy as np
 import pandas as pd
 
 from . import scenes
+from .analysis.records import T0Fit
 from .config import validate
 from .cost import as_records, predict
 from .scenes import point_scene as point_scene  # as the workflow and check-config call it
@@ -42,19 +43,21 @@ def with_variants(config: dict) -> dict:
     return scenes.with_variants(config, validate)
 
 
-def variant_row(meta: dict, flow: pd.DataFrame, t0: dict, collapse: dict, theory: dict) -> dict:
-    """One row of the study from a variant's (or its base scene's) flow curve and fits; ``meta``:
-    its ``base``, ``knob`` and ``value``; ``theory``: the scene's psi and inv_alpha."""
+def variant_row(meta: dict, flow: pd.DataFrame, t0, collapse: dict, theory: dict) -> dict:
+    """One row of the study from a variant's (or its base scene's) flow curve and fits (``t0``: its
+    T = 0 fit's row, :class:`yielding.analysis.records.T0Fit`); ``meta``: its ``base``, ``knob`` and
+    ``value``; ``theory``: the scene's psi and inv_alpha."""
+    t0 = T0Fit.from_row(t0)
     return {
         "base": meta["base"],
         "knob": meta["knob"],
         "value": str(meta["value"]),
         "seconds": float(flow["wall_s"].sum()),
         "points": len(flow),
-        "sigma_c": float(t0["sigma_c"]),
-        "sigma_c_err": float(t0["sigma_c_boot_err"]),
-        "beta": float(t0["beta"]),
-        "beta_err": float(t0["beta_boot_err"]),
+        "sigma_c": float(t0.sigma_c),
+        "sigma_c_err": float(t0.sigma_c_boot_err),
+        "beta": float(t0.beta),
+        "beta_err": float(t0.beta_boot_err),
         "theory_beta": float(theory["psi"]) / float(theory["inv_alpha"]),
         "theory_S": float(collapse.get("theory_S", np.nan)),
     }
