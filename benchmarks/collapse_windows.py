@@ -22,7 +22,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from yielding.analysis.collapse_fit import fit_collapse, held_at, select
+from yielding.analysis.collapse_curves import select
+from yielding.analysis.collapse_fit import fit_collapse, held_at
 from yielding.analysis.summary import D2_MAX, d2
 from yielding.provenance import write_table
 

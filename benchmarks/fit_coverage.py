@@ -33,7 +33,8 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from yielding.analysis.collapse_fit import fit_collapse, select
+from yielding.analysis.collapse_curves import select
+from yielding.analysis.collapse_fit import fit_collapse
 from yielding.analysis.fits import fit_t0
 from yielding.analysis.flowcurve import flow_curve
 from yielding.calibration import scatter_ratio

@@ -80,7 +80,8 @@ def test_the_analysis_defaults_are_the_schema_s():
     says: one meaning of each default, as a mutation of either shows."""
     import inspect
 
-    from yielding.analysis.collapse_fit import fit_collapse, selected_rows
+    from yielding.analysis.collapse_curves import selected_rows
+    from yielding.analysis.collapse_fit import fit_collapse
     from yielding.analysis.collapse_settings import SEARCH as COLLAPSE_SEARCH
     from yielding.analysis.collapse_settings import SELECTION as COLLAPSE_SELECTION
     from yielding.analysis.fits import fit_t0

@@ -7,7 +7,8 @@ import pandas as pd
 import pytest
 from synthetic import ONE_SIGMA, TWO_SIGMA, collapsing_curves, coverage_band, flow_table
 
-from yielding.analysis.collapse_fit import fit_collapse, measure, select, window_systematic, window_variants
+from yielding.analysis.collapse_curves import select
+from yielding.analysis.collapse_fit import fit_collapse, measure, window_systematic, window_variants
 
 PT_LIKE = {"psi": 0.75, "inv_alpha": 0.5, "sigma_c": 0.55, "measured": "sigma"}
 HAM_LIKE = {"psi": 4 / 3, "inv_alpha": 2 / 3, "sigma_c": 0.1, "measured": "gdot"}

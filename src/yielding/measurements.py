@@ -3,11 +3,11 @@ studies write (``yielding measurements``), so that no number on it is typed by h
 
 The tables come from ``reference/`` (committed: the last table of each expensive study) and,
 optionally, from a results folder (``benchmarks/``, ``*/benchmarks/`` and the studies' tables,
-:data:`yielding.tables.RESULT_TABLES`), whose table of the same name wins when it is newer. Each table keeps its provenance in its Parquet
-metadata (:mod:`yielding.provenance`); the page gives it beside the table, with a **stale** mark
-where the sources of a model the table depends on have changed since. What does not change with
-a run, a short title and what each table measures and how, is the data of
-:data:`yielding.tables.TABLES`.
+:data:`yielding.tables.RESULT_TABLES`), whose table of the same name wins when it is newer.
+Each table keeps its provenance in its Parquet metadata (:mod:`yielding.provenance`); the page
+gives it beside the table, with a **stale** mark where the sources of a model the table depends
+on have changed since. What does not change with a run, a short title and what each table
+measures and how, is the data of :data:`yielding.tables.TABLES`.
 """
 
 import datetime

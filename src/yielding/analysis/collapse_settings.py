@@ -1,5 +1,5 @@
 """A collapse_quality figure's config entry as the collapse fit's arguments: the keys that select
-the flow curve's rows (:func:`yielding.analysis.collapse_fit.select`, same names) and those of the
+the flow curve's rows (:func:`yielding.analysis.collapse_curves.select`, same names) and those of the
 search (:func:`yielding.analysis.collapse_fit.fit_collapse`, config key -> argument)."""
 
 SELECTION = ("T_max", "sigma_min", "sigma_max", "gdot_min", "gdot_max", "min_snr")

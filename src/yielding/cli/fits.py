@@ -2,6 +2,7 @@
 
 import json
 
+from ..errors import ConfigError
 from ..io import provenance, read_parquets, write_bytes, write_parquet
 from .args import json_object, positive, positives
 
@@ -16,25 +17,28 @@ def cmd_fit_t0(args) -> None:
     import pandas as pd
 
     from ..analysis.fits import fit_t0
+    from ..analysis.records import T0Fit
 
     table = pd.read_parquet(args.flowcurve)
     fit = fit_t0(table, args.gdot_min, args.gdot_max, args.sigma_min, args.sigma_max, shape=args.shape)
-    write_parquet(pd.DataFrame([{**fit, "scene": args.scene, **provenance()}]), args.out)
+    write_parquet(pd.DataFrame([{**T0Fit(**fit, scene=args.scene).to_row(), **provenance()}]), args.out)
 
 
 def cmd_fit_collapse(args) -> None:
     import pandas as pd
 
-    from ..analysis.collapse_fit import fit_collapse, held_at, select
+    from ..analysis.collapse_curves import select
+    from ..analysis.collapse_fit import fit_collapse, held_at
     from ..analysis.collapse_settings import arguments
+    from ..analysis.records import CollapseFit
 
     selection, search = arguments(args.settings)
     theory = (args.theory_psi, args.theory_inv_alpha) if args.theory_psi else None
     if args.sigma_c_from:
         search |= held_at(read_parquets([args.sigma_c_from]).iloc[0])
     result, landscape = fit_collapse(select(pd.read_parquet(args.flowcurve), **selection), theory=theory, **search)
-    row = {**result, "selection": json.dumps(selection), "scene": args.scene, **provenance()}
-    write_parquet(pd.DataFrame([row]), args.out)
+    row = CollapseFit(**result, selection=json.dumps(selection), scene=args.scene).to_row()
+    write_parquet(pd.DataFrame([{**row, **provenance()}]), args.out)
     write_parquet(landscape.assign(scene=args.scene), args.landscape)
 
 
@@ -42,27 +46,49 @@ def cmd_fit_master_curve(args) -> None:
     import pandas as pd
 
     from ..analysis.master_curve import fit_master_curve, master_points
+    from ..analysis.records import MasterCurveFit
 
     fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
     points = master_points(pd.read_parquet(args.flowcurve), fit_T0, args.psi, args.inv_alpha)
     fit = fit_master_curve(points["x"], points["y"], points["y_err"], args.inv_alpha)
-    row = {"fit": "master_curve", **fit, "psi": args.psi, "sigma_c": float(fit_T0["sigma_c"]), "scene": args.scene}
-    write_parquet(pd.DataFrame([{**row, **provenance()}]), args.out)
+    row = MasterCurveFit("master_curve", **fit, psi=args.psi, sigma_c=float(fit_T0["sigma_c"]), scene=args.scene)
+    write_parquet(pd.DataFrame([{**row.to_row(), **provenance()}]), args.out)
 
 
 def cmd_fit_johnson_samwer(args) -> None:
     import pandas as pd
 
     from ..analysis.johnson_samwer import fit_js_log, fit_js_regularised, sigma_at_gdot
+    from ..analysis.records import JohnsonSamwerFit
 
     fit_T0 = pd.read_parquet(args.fit_t0).iloc[0]
     points = sigma_at_gdot(pd.read_parquet(args.flowcurve), [float(g) for g in args.gdot.split(",")])
     beta = args.psi / args.inv_alpha
-    rows = [
+    fits = [
         fit_js_log(points, float(fit_T0["sigma_c"]), args.psi, args.inv_alpha, beta),
         fit_js_regularised(points, fit_T0, args.psi, args.inv_alpha),
     ]
-    write_parquet(pd.DataFrame(rows).assign(gdot_levels=args.gdot, scene=args.scene, **provenance()), args.out)
+    rows = [JohnsonSamwerFit(**fit, gdot_levels=args.gdot, scene=args.scene).to_row() for fit in fits]
+    write_parquet(pd.DataFrame(rows).assign(**provenance()), args.out)
+
+
+def cmd_fit_flow_collapse(args) -> None:
+    import pandas as pd
+
+    from ..analysis.collapse_measure import flow_collapse_fits
+    from ..analysis.records import FlowCollapseFit
+
+    spec, table = args.spec, pd.read_parquet(args.flowcurve)
+    if spec.get("sigma_c", "fit") != "fit":
+        sigma_c = float(spec["sigma_c"])
+    elif args.fit_t0:
+        sigma_c = pd.read_parquet(args.fit_t0).iloc[0]["sigma_c"]
+    else:
+        raise ConfigError("--fit-t0: sigma_c = 'fit' (the --spec's) takes sigma_c from a T = 0 fit; none given")
+    extra = [(c["psi"], c["inv_alpha"]) for c in spec.get("extra_collapses", [])]
+    rows = flow_collapse_fits(table, sigma_c, spec["psi"], spec["inv_alpha"], extra, spec.get("effective_beta"))
+    out = pd.DataFrame([FlowCollapseFit(**row, scene=args.scene).to_row() for row in rows])
+    write_parquet(out.assign(**provenance()), args.out)
 
 
 def cmd_summary(args) -> None:
@@ -136,6 +162,16 @@ def register(sub) -> None:
         p.add_argument("--scene", default="", metavar="NAME")
         p.add_argument("--out", required=True, metavar="OUT.parquet")
         p.set_defaults(func=func)
+
+    p = sub.add_parser(
+        "fit-flow-collapse", help="the collapse measure S at a flow_collapse figure's exponents, its effective beta"
+    )
+    p.add_argument("flowcurve", metavar="FLOW.parquet")
+    p.add_argument("--spec", required=True, type=json_object, metavar="JSON", help="the figure's config entry")
+    p.add_argument("--fit-t0", default="", metavar="T0.parquet", help="the T = 0 fit (for sigma_c: fit)")
+    p.add_argument("--scene", default="", metavar="NAME")
+    p.add_argument("--out", required=True, metavar="OUT.parquet")
+    p.set_defaults(func=cmd_fit_flow_collapse)
 
     p = sub.add_parser("summary", help="every scene's fitted exponents against the theory, as Parquet and Markdown")
     p.add_argument("fits", nargs="*", metavar="FIT.parquet", help="fit tables (T0, collapse, master_curve, ...)")

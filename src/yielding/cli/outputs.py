@@ -10,12 +10,12 @@ from .args import float_format, json_object
 
 
 def cmd_figure(args) -> None:
-    from ..figures import FIGURES
+    from ..figure_kinds import KINDS
 
     spec = args.spec
-    if spec.get("kind") not in FIGURES:
-        raise ConfigError(f"--spec: kind = {spec.get('kind')!r}; one of {sorted(FIGURES)}")
-    FIGURES[spec["kind"]](args.name, spec, args.inputs, args.out)
+    if spec.get("kind") not in KINDS:
+        raise ConfigError(f"--spec: kind = {spec.get('kind')!r}; one of {sorted(KINDS)}")
+    KINDS[spec["kind"]].draw(args.name, spec, args.inputs, args.out)
 
 
 def cmd_exponents(args) -> None:
