@@ -86,9 +86,17 @@ def fixed_step_row(L: int, T: float) -> dict:
     pair = seconds_per(system.fft.fft_pair, n)
     rng = np.random.default_rng(0)
     naive = seconds_per(lambda: naive_draws(rng, L * L), n) if T > 0 else 0.0
-    return {"L": L, "T": T, "active_fraction": active_before, "fft_steps": fft_fraction, "step_us": step * 1e6,
-            "fft_pair_us": pair * 1e6, "naive_rng_us": naive * 1e6, "step_over_pair": step / pair,
-            "step_over_floor": step / (pair + naive)}  # fmt: skip
+    return {
+        "L": L,
+        "T": T,
+        "active_fraction": active_before,
+        "fft_steps": fft_fraction,
+        "step_us": step * 1e6,
+        "fft_pair_us": pair * 1e6,
+        "naive_rng_us": naive * 1e6,
+        "step_over_pair": step / pair,
+        "step_over_floor": step / (pair + naive),
+    }
 
 
 def crossover_row(L: int) -> dict:
@@ -100,13 +108,35 @@ def crossover_row(L: int) -> dict:
     fft = system.fft
 
     def update(k_real):
-        release._propagate(system.s, system._src, system._idx, 1, 1.0, fft.real, k_real, fft.plans, fft.spectrum_reals,
-                       fft.kernel_reals, system._field, system.sy, system.marks, 0.0, False, 0.0, 0.0)  # fmt: skip
+        release._propagate(
+            system.s,
+            system._src,
+            system._idx,
+            1,
+            1.0,
+            fft.real,
+            k_real,
+            fft.plans,
+            fft.spectrum_reals,
+            fft.kernel_reals,
+            system._field,
+            system.sy,
+            system.marks,
+            0.0,
+            False,
+            0.0,
+            0.0,
+        )
 
     n = max(20, 2_000_000 // L**2)
     real, pair = seconds_per(lambda: update(1), n), seconds_per(lambda: update(0), n)
-    return {"L": L, "one_source_real_us": real * 1e6, "fft_update_us": pair * 1e6, "crossover_sources": pair / real,
-            "real_space_sources": epm.real_space_sources(L)}  # fmt: skip
+    return {
+        "L": L,
+        "one_source_real_us": real * 1e6,
+        "fft_update_us": pair * 1e6,
+        "crossover_sources": pair / real,
+        "real_space_sources": epm.real_space_sources(L),
+    }
 
 
 _libc = ctypes.CDLL(None)
@@ -144,17 +174,50 @@ def _timed_steps(r, m, a, rng, steps, sum_s, ns, counts):
     for _ in range(r):
         steps += 1
         t0 = _now(ts)
-        n_new, k = activation._finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha,
-                                              m.dt, m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.bits,
-                                              a.wheel)  # fmt: skip
+        n_new, k = activation._finite_sources(
+            a.s,
+            a.sy,
+            a.active,
+            a.off,
+            steps * m.v,
+            steps,
+            rng,
+            m.T,
+            m.alpha,
+            m.dt,
+            m.x_cut,
+            m.p_cut,
+            m.thermal,
+            m.off_rate,
+            a.src,
+            a.bits,
+            a.wheel,
+        )
         compact = k <= m.k_real
         if compact:
             release._marked(a.active, a.idx, k)
         t1 = _now(ts)
         release._renew_finite(a.sy, a.active, a.off, a.wheel, steps, rng, m.y_min, m.y_scale)
         t2 = _now(ts)
-        sum_s, _, _ = release._propagate(a.s, a.src, a.idx, k, m.dt, a.greal, m.k_real, a.plans, a.spectrum,
-                                         a.kernel, a.field, a.sy, a.marks, 0.0, False, sum_s, m.g_sum)  # fmt: skip
+        sum_s, _, _ = release._propagate(
+            a.s,
+            a.src,
+            a.idx,
+            k,
+            m.dt,
+            a.greal,
+            m.k_real,
+            a.plans,
+            a.spectrum,
+            a.kernel,
+            a.field,
+            a.sy,
+            a.marks,
+            0.0,
+            False,
+            sum_s,
+            m.g_sum,
+        )
         t3 = _now(ts)
         ns[0] += t1 - t0
         ns[1] += t2 - t1
@@ -202,20 +265,38 @@ def parts_row(L: int, rounds: int = 5) -> dict:
     twin.rng.bit_generator.state = system.rng.bit_generator.state
     a, rows = system._arrays(), []
     field = np.zeros(L * L)  # the floor's pass on copies of the model's arrays (a zero field: s stays put)
-    scratch = (field, a.s.copy(), a.sy.copy(), a.active.copy(), a.off.copy(), system.steps, 0.0, np.zeros(L * L),
-               np.zeros(L * L, np.bool_))  # fmt: skip
+    scratch = (
+        field,
+        a.s.copy(),
+        a.sy.copy(),
+        a.active.copy(),
+        a.off.copy(),
+        system.steps,
+        0.0,
+        np.zeros(L * L),
+        np.zeros(L * L, np.bool_),
+    )
     for i in range(rounds):
         ns, counts = np.zeros(3), np.zeros(2)
-        system.steps, system.sum_s = _timed_steps(r, system._model, a, system.rng, system.steps, system.sum_s, ns,
-                                                  counts)  # fmt: skip
+        system.steps, system.sum_s = _timed_steps(
+            r, system._model, a, system.rng, system.steps, system.sum_s, ns, counts
+        )
         if i == 0:
             twin._compiled(0, np.empty(0), r)
             if not np.array_equal(system.s, twin.s):
                 raise RuntimeError("bench_epm --parts: the timed steps left the model's chain")
-        rows.append({"step_us": seconds_per_step(system, r) * 1e6, "activation_us": ns[0] / r / 1e3,
-                     "renewal_us": ns[1] / r / 1e3, "update_us": ns[2] / r / 1e3, "parts_us": ns.sum() / r / 1e3,
-                     "fft_pair_us": seconds_per(system.fft.fft_pair, r) * 1e6, "draws": counts.sum() / r,
-                     "floor_pass_us": seconds_per(lambda: _floor_pass(*scratch), r) * 1e6})  # fmt: skip
+        rows.append(
+            {
+                "step_us": seconds_per_step(system, r) * 1e6,
+                "activation_us": ns[0] / r / 1e3,
+                "renewal_us": ns[1] / r / 1e3,
+                "update_us": ns[2] / r / 1e3,
+                "parts_us": ns.sum() / r / 1e3,
+                "fft_pair_us": seconds_per(system.fft.fft_pair, r) * 1e6,
+                "draws": counts.sum() / r,
+                "floor_pass_us": seconds_per(lambda: _floor_pass(*scratch), r) * 1e6,
+            }
+        )
     row = pd.DataFrame(rows).median().to_dict()
     rng = np.random.default_rng(0)
     _exponentials(rng, 1)
@@ -223,9 +304,15 @@ def parts_row(L: int, rounds: int = 5) -> dict:
     _exponentials(rng, 100_000)
     draws_us = row["draws"] * (time.perf_counter() - t) / 100_000 * 1e6
     bare = row["fft_pair_us"]
-    return {"L": L, **row, "update_less_pair_us": row["update_us"] - bare, "draws_us": draws_us,
-            "step_over_pair": row["step_us"] / bare, "pair_and_draws_over_pair": 1 + draws_us / bare,
-            "floor_over_pair": 1 + (draws_us + row["floor_pass_us"]) / bare}  # fmt: skip
+    return {
+        "L": L,
+        **row,
+        "update_less_pair_us": row["update_us"] - bare,
+        "draws_us": draws_us,
+        "step_over_pair": row["step_us"] / bare,
+        "pair_and_draws_over_pair": 1 + draws_us / bare,
+        "floor_over_pair": 1 + (draws_us + row["floor_pass_us"]) / bare,
+    }
 
 
 def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
@@ -240,10 +327,22 @@ def speedup_rows(L, rates, T_values, rel_err, dt) -> list[dict]:
             fixed = epm.make_system({**p, "integrator": "fixed"}, T, gdot, seed=2, state=system.get_state())
             per_step = seconds_per_step(fixed, 20_000)
             fixed_s = res.steps * per_step
-            rows.append({"L": L, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
-                         "steps": res.steps, "steps_per_event": res.steps / system.events, "event_s": event_s,
-                         "fixed_step_us": per_step * 1e6, "event_us": event_s / system.events * 1e6,
-                         "fixed_s_estimated": fixed_s, "speedup": fixed_s / event_s})  # fmt: skip
+            rows.append(
+                {
+                    "L": L,
+                    "T": T,
+                    "gdot": gdot,
+                    "sigma": res.mean,
+                    "sigma_err": res.stderr,
+                    "steps": res.steps,
+                    "steps_per_event": res.steps / system.events,
+                    "event_s": event_s,
+                    "fixed_step_us": per_step * 1e6,
+                    "event_us": event_s / system.events * 1e6,
+                    "fixed_s_estimated": fixed_s,
+                    "speedup": fixed_s / event_s,
+                }
+            )
     return rows
 
 

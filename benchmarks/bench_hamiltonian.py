@@ -56,8 +56,14 @@ def measure(params: dict, T: float, sigma: float, seconds: float) -> dict:
 
     numpy = per_call(numpy_step, seconds)
     floor = pair + draws
-    return {"step_us": step * 1e6, "fft_pair_us": pair * 1e6, "normals_us": draws * 1e6, "numpy_us": numpy * 1e6,
-            "step_over_floor": step / floor, "numpy_over_step": numpy / step}  # fmt: skip
+    return {
+        "step_us": step * 1e6,
+        "fft_pair_us": pair * 1e6,
+        "normals_us": draws * 1e6,
+        "numpy_us": numpy * 1e6,
+        "step_over_floor": step / floor,
+        "numpy_over_step": numpy / step,
+    }
 
 
 def main():

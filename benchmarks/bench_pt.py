@@ -82,8 +82,13 @@ def measure(params, T, gdot, n, spb, loop_steps) -> dict:
     noisy = T > 0 or params["a"] > 0
     rng_only = best_of(lambda: draw_only(np.random.default_rng(1), params, T, n)) / n if noisy else math.nan
     loop = best_of(lambda: numpy_loop(params, T, gdot, loop_steps, np.random.default_rng(3)), repeat=2) / loop_steps
-    return {"kernel_ns": kernel * 1e9, "rng_only_ns": rng_only * 1e9, "numpy_loop_ns": loop * 1e9,
-            "kernel_over_rng": kernel / rng_only, "numpy_loop_over_kernel": loop / kernel}  # fmt: skip
+    return {
+        "kernel_ns": kernel * 1e9,
+        "rng_only_ns": rng_only * 1e9,
+        "numpy_loop_ns": loop * 1e9,
+        "kernel_over_rng": kernel / rng_only,
+        "numpy_loop_over_kernel": loop / kernel,
+    }
 
 
 def main():
@@ -98,11 +103,23 @@ def main():
     _normals(np.random.default_rng(2), 10)  # compile
     rows = []
     for potential in ("cuspy", "smooth", "omega"):
-        for T, a, law in ((0.0, 0.0, "stable"), (0.01, 0.0, "stable"), (0.0, 1.0, "stable"), (0.01, 1.0, "stable"),
-                          (0.01, 1.0, "eta_h")):  # fmt: skip
+        for T, a, law in (
+            (0.0, 0.0, "stable"),
+            (0.01, 0.0, "stable"),
+            (0.0, 1.0, "stable"),
+            (0.01, 1.0, "stable"),
+            (0.01, 1.0, "eta_h"),
+        ):
             params = {**defaults, "potential": potential, "a": a, "noise_law": law}
-            rows.append({"potential": potential, "T": T, "a": a, "noise_law": law if a > 0 else "",
-                         **measure(params, T, gdot, n, spb, args.loop_steps)})  # fmt: skip
+            rows.append(
+                {
+                    "potential": potential,
+                    "T": T,
+                    "a": a,
+                    "noise_law": law if a > 0 else "",
+                    **measure(params, T, gdot, n, spb, args.loop_steps),
+                }
+            )
     table = pd.DataFrame(rows)
     base = table[(table["T"] == 0) & (table["a"] == 0)].set_index("potential")["kernel_ns"]
     table["kernel_over_deterministic"] = table["kernel_ns"] / table["potential"].map(base)

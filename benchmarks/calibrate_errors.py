@@ -48,14 +48,28 @@ def main():
             continue
         model, *assignments = point.split()
         _, params, rest, accuracy = parse_point(model, assignments)
-        summary, _ = calibrate(model, params, rest["T"], rest[MODELS[model].DRIVE], range(1, args.replicas + 1),
-                               accuracy, args.jobs)  # fmt: skip
+        summary, _ = calibrate(
+            model, params, rest["T"], rest[MODELS[model].DRIVE], range(1, args.replicas + 1), accuracy, args.jobs
+        )
         rows.append({"point": name, "arguments": point, **summary})
-        print(f"{name}: ratio {summary['ratio']:.3g} [{summary['ratio_low']:.3g}, {summary['ratio_high']:.3g}]",
-              flush=True)  # fmt: skip
+        print(
+            f"{name}: ratio {summary['ratio']:.3g} [{summary['ratio_low']:.3g}, {summary['ratio_high']:.3g}]",
+            flush=True,
+        )
     table = pd.DataFrame(rows)
-    shown = ["point", "replicas", "ratio", "ratio_low", "ratio_high", "chi2_dof", "mean", "median_err",
-             "median_n_eff", "median_t_sim", "cpu_s"]  # fmt: skip
+    shown = [
+        "point",
+        "replicas",
+        "ratio",
+        "ratio_low",
+        "ratio_high",
+        "chi2_dof",
+        "mean",
+        "median_err",
+        "median_n_eff",
+        "median_t_sim",
+        "cpu_s",
+    ]
     print(table[shown].to_markdown(index=False, floatfmt=".4g"))
     write_table(table, args.out, depends=DEPENDS)
 

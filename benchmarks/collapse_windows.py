@@ -30,8 +30,9 @@ from yielding.provenance import write_table
 DEPENDS = ("epm", "analysis.collapse_fit", "analysis.summary")  # its table's sources (yielding.provenance)
 
 
-def windows(flow: pd.DataFrame, fit_T0: pd.Series | None, theory: tuple[float, float], n_boot: int,
-            gdot_max: float = np.inf) -> list[dict]:  # fmt: skip
+def windows(
+    flow: pd.DataFrame, fit_T0: pd.Series | None, theory: tuple[float, float], n_boot: int, gdot_max: float = np.inf
+) -> list[dict]:
     """A row per window T <= T_max of the flow curve's T > 0, gdot <= ``gdot_max`` (``fit_T0``
     None: sigma_c fitted)."""
     temperatures = np.unique(flow.loc[flow["T"] > 0, "T"])
@@ -41,11 +42,24 @@ def windows(flow: pd.DataFrame, fit_T0: pd.Series | None, theory: tuple[float, f
         curves = select(flow, T_max=T_max, gdot_max=gdot_max)
         fit, _ = fit_collapse(curves, theory=theory, n_boot=n_boot, window_boot=0, **hold)
         distance = d2(pd.Series(fit), *theory)
-        rows.append({"T_min": temperatures[0], "T_max": T_max, "n_temperatures": fit["n_temperatures"],
-                     "n_points": fit["n_points"], "sigma_c": fit["sigma_c"], "psi": fit["psi"],
-                     "psi_err": fit["psi_err"], "inv_alpha": fit["inv_alpha"], "inv_alpha_err": fit["inv_alpha_err"],
-                     "corr": fit["psi_inv_alpha_corr"], "d2": distance, "consistent": distance <= D2_MAX,
-                     "S_min": fit["S_min"], "theory_S": fit["theory_S"]})  # fmt: skip
+        rows.append(
+            {
+                "T_min": temperatures[0],
+                "T_max": T_max,
+                "n_temperatures": fit["n_temperatures"],
+                "n_points": fit["n_points"],
+                "sigma_c": fit["sigma_c"],
+                "psi": fit["psi"],
+                "psi_err": fit["psi_err"],
+                "inv_alpha": fit["inv_alpha"],
+                "inv_alpha_err": fit["inv_alpha_err"],
+                "corr": fit["psi_inv_alpha_corr"],
+                "d2": distance,
+                "consistent": distance <= D2_MAX,
+                "S_min": fit["S_min"],
+                "theory_S": fit["theory_S"],
+            }
+        )
     return rows
 
 
@@ -63,8 +77,10 @@ def main():
         summary = pd.read_parquet(run / "summary.parquet").query("table == 'exponents' and scene == @scene")
         theory = tuple(summary[["theory_psi", "theory_inv_alpha"]].iloc[0].astype(float))
         fit_T0 = None if args.free_sigma_c else pd.read_parquet(run / "fits" / scene / "T0.parquet").iloc[0]
-        rows += [{"scene": scene, "theory_psi": theory[0], "theory_inv_alpha": theory[1], **row}
-                 for row in windows(pd.read_parquet(path), fit_T0, theory, args.bootstrap, args.gdot_max)]  # fmt: skip
+        rows += [
+            {"scene": scene, "theory_psi": theory[0], "theory_inv_alpha": theory[1], **row}
+            for row in windows(pd.read_parquet(path), fit_T0, theory, args.bootstrap, args.gdot_max)
+        ]
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".4g"))
     out = args.out or args.flowcurves[0].parent.parent / "benchmarks" / "collapse_windows.parquet"

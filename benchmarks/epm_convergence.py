@@ -29,8 +29,17 @@ def run(task):
     system = epm.make_system(params, T, gdot, seed=1)
     cpu = time.process_time()
     res = run_to_steady_state(system, accuracy(rel_err=rel_err, t_max=1e8))
-    return {"events": events, "dt": dt, "L": L, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
-            "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
+    return {
+        "events": events,
+        "dt": dt,
+        "L": L,
+        "T": T,
+        "gdot": gdot,
+        "sigma": res.mean,
+        "sigma_err": res.stderr,
+        "stop_reason": res.stop_reason,
+        "cpu_s": time.process_time() - cpu,
+    }
 
 
 def main():

@@ -35,18 +35,34 @@ PAPER_SIGMA_C = 0.8095
 
 def run(task):
     L, dt, T, gdot, rel_err, seed, alpha = task
-    params = model_defaults("epm") | {"L": L, "dt": dt, "alpha": alpha, "events": "instantaneous",
-                                      "plastic_strain": "sigma"}  # fmt: skip
+    params = model_defaults("epm") | {
+        "L": L,
+        "dt": dt,
+        "alpha": alpha,
+        "events": "instantaneous",
+        "plastic_strain": "sigma",
+    }
     cpu = time.process_time()
     res = run_to_steady_state(epm.make_system(params, T, gdot, seed), accuracy(rel_err=rel_err, t_max=1e9))
-    return {"L": L, "alpha": alpha, "dt": dt, "T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
-            "n_eff": res.n_eff, "strain": res.t_sim * gdot, "stop_reason": res.stop_reason,
-            "cpu_s": time.process_time() - cpu}  # fmt: skip
+    return {
+        "L": L,
+        "alpha": alpha,
+        "dt": dt,
+        "T": T,
+        "gdot": gdot,
+        "sigma": res.mean,
+        "sigma_err": res.stderr,
+        "n_eff": res.n_eff,
+        "strain": res.t_sim * gdot,
+        "stop_reason": res.stop_reason,
+        "cpu_s": time.process_time() - cpu,
+    }
 
 
 def dt_study(args, pool) -> pd.DataFrame:
-    tasks = [(args.L, dt, T, g, args.rel_err, 1, args.alpha) for dt in args.dts for T in args.temperatures
-             for g in args.gdot]  # fmt: skip
+    tasks = [
+        (args.L, dt, T, g, args.rel_err, 1, args.alpha) for dt in args.dts for T in args.temperatures for g in args.gdot
+    ]
     table = pd.DataFrame(pool.map(run, tasks))
     ref = table.loc[table["dt"] == table["dt"].min(), ["T", "gdot", "sigma", "sigma_err"]]
     joined = table.merge(ref, on=["T", "gdot"], how="left", suffixes=("", "_ref"))
@@ -65,9 +81,17 @@ def size_study(args, pool) -> pd.DataFrame:
     rows = []
     for L, curve in points.groupby("L"):
         fit = fit_t0(curve.assign(observable="sigma"), shape="flat")
-        rows.append({"L": L, "sigma_c": fit["sigma_c"], "sigma_c_err": fit["sigma_c_err"],
-                     "points": fit["n_points"], "gdot_max": fit["gdot_max"],
-                     "minus_paper": fit["sigma_c"] - PAPER_SIGMA_C, "cpu_s": curve["cpu_s"].sum()})  # fmt: skip
+        rows.append(
+            {
+                "L": L,
+                "sigma_c": fit["sigma_c"],
+                "sigma_c_err": fit["sigma_c_err"],
+                "points": fit["n_points"],
+                "gdot_max": fit["gdot_max"],
+                "minus_paper": fit["sigma_c"] - PAPER_SIGMA_C,
+                "cpu_s": curve["cpu_s"].sum(),
+            }
+        )
     return pd.DataFrame(rows)
 
 

@@ -44,13 +44,21 @@ def main():
     rows = []
     for lo, hi in zip(edges, edges[1:], strict=False):
         window = series[:, int(lo / sample_strain) : int(hi / sample_strain)].mean(axis=1)
-        rows.append({"strain_from": lo, "strain_to": hi, "sigma": window.mean(),
-                     "sigma_err": window.std(ddof=1) / np.sqrt(len(window))})  # fmt: skip
+        rows.append(
+            {
+                "strain_from": lo,
+                "strain_to": hi,
+                "sigma": window.mean(),
+                "sigma_err": window.std(ddof=1) / np.sqrt(len(window)),
+            }
+        )
     table = pd.DataFrame(rows)
     last = table.iloc[-1]
     table["z_vs_last"] = (table["sigma"] - last["sigma"]) / np.hypot(table["sigma_err"], last["sigma_err"])
-    print(f"L = {args.L}, T = {args.T:g}, gdot = {args.gdot:g}, {args.replicas} replicas; burn-in strain "
-          f"{epm.BURN_IN_STRAIN:g}")  # fmt: skip
+    print(
+        f"L = {args.L}, T = {args.T:g}, gdot = {args.gdot:g}, {args.replicas} replicas; burn-in strain "
+        f"{epm.BURN_IN_STRAIN:g}"
+    )
     print(table.to_markdown(index=False, floatfmt=".5g"))
     write_table(table.assign(L=args.L, T=args.T, gdot=args.gdot, replicas=args.replicas), args.out, depends=DEPENDS)
 

@@ -30,8 +30,7 @@ def held_out(config: dict, records: pd.DataFrame) -> pd.DataFrame:
         scene = config["scenes"].get(row["scene"])
         if scene is None:
             continue
-        one = {**config, "scenes": {row["scene"]: scene | {"temperatures": [row["T"]],
-                                                          _drive(scene): [row["drive"]]}}}  # fmt: skip
+        one = {**config, "scenes": {row["scene"]: scene | {"temperatures": [row["T"]], _drive(scene): [row["drive"]]}}}
         out.append(predict(one, records.drop(index=i)).iloc[0])
     return pd.DataFrame(out)
 
@@ -59,16 +58,19 @@ def main() -> None:
     joined = pred.merge(actual.rename(columns={"drive": "value"})[[*key, "wall_s"]], on=key)
     joined["ratio"] = joined["seconds"] / joined["wall_s"]
     joined["within"] = (joined["ratio"] <= FACTOR) & (joined["ratio"] >= 1 / FACTOR)
-    table = joined.groupby("scene").agg(points=("ratio", "size"), within=("within", "mean"),
-                                        total_ratio=("seconds", "sum"), actual_s=("wall_s", "sum"))  # fmt: skip
+    table = joined.groupby("scene").agg(
+        points=("ratio", "size"), within=("within", "mean"), total_ratio=("seconds", "sum"), actual_s=("wall_s", "sum")
+    )
     table["total_ratio"] /= table["actual_s"]
     print(table.to_markdown(floatfmt=".3g"))
     jobs_pred = (joined["seconds"] + overhead).sum()
     jobs_actual = job_overhead(args.actual) * len(joined) + joined["wall_s"].sum()
-    print(f"\nall {len(joined)} points: {joined['within'].mean():.0%} within a factor {FACTOR}; "
-          f"predicted/actual total {joined['seconds'].sum() / joined['wall_s'].sum():.3f} (points), "
-          f"{jobs_pred / jobs_actual:.3f} (jobs, start-up {overhead:.2g} s a job); "
-          f"median ratio {np.median(joined['ratio']):.3f}")  # fmt: skip
+    print(
+        f"\nall {len(joined)} points: {joined['within'].mean():.0%} within a factor {FACTOR}; "
+        f"predicted/actual total {joined['seconds'].sum() / joined['wall_s'].sum():.3f} (points), "
+        f"{jobs_pred / jobs_actual:.3f} (jobs, start-up {overhead:.2g} s a job); "
+        f"median ratio {np.median(joined['ratio']):.3f}"
+    )
     columns = [*key, "seconds", "wall_s", "ratio", "within"]
     write_table(joined[columns].assign(overhead_s=overhead), args.out, depends=DEPENDS)
 

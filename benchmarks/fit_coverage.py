@@ -59,18 +59,51 @@ class Scene(NamedTuple):
 
 HAM_ACCURACY = {"abs_err": 2e-5, "t_max": 1e4, "min_eff": 200}  # the default scenes'
 SCENES = {
-    "pt": Scene("pt", {"potential": "cuspy", "integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3},
-                (0.0, 0.0003, 0.001, 0.003), tuple(np.logspace(-3, -1, 7)), 0.005, "auto"),
-    "epm": Scene("epm", {"L": 32, "alpha": 2.0, "events": "instantaneous", "dt": 0.1},
-                 (0.0, 0.003, 0.01, 0.03), tuple(np.logspace(-4, -2, 5)), 0.003, "flat"),
-    "ham_smooth": Scene("hamiltonian", {"potential": "smooth", "L": 32}, (0.0, 0.001, 0.003, 0.01),
-                        tuple(np.round(np.arange(0.16, 0.035, -0.01), 2)), 0.02, "auto", HAM_ACCURACY, False, 0.15),
-    "ham_cuspy": Scene("hamiltonian", {"potential": "cuspy", "L": 32}, (0.0, 0.0001, 0.0003, 0.001, 0.003),
-                       tuple(np.round(np.arange(0.68, 0.435, -0.02), 2)), 0.02, "auto", HAM_ACCURACY, False, 0.66),
-}  # fmt: skip
-ESTIMATES = {"sigma_c": ("T0", "sigma_c", "sigma_c_boot_err"), "beta": ("T0", "beta", "beta_boot_err"),
-             "psi": ("collapse", "psi", "psi_err"),
-             "inv_alpha": ("collapse", "inv_alpha", "inv_alpha_err")}  # fmt: skip
+    "pt": Scene(
+        "pt",
+        {"potential": "cuspy", "integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3},
+        (0.0, 0.0003, 0.001, 0.003),
+        tuple(np.logspace(-3, -1, 7)),
+        0.005,
+        "auto",
+    ),
+    "epm": Scene(
+        "epm",
+        {"L": 32, "alpha": 2.0, "events": "instantaneous", "dt": 0.1},
+        (0.0, 0.003, 0.01, 0.03),
+        tuple(np.logspace(-4, -2, 5)),
+        0.003,
+        "flat",
+    ),
+    "ham_smooth": Scene(
+        "hamiltonian",
+        {"potential": "smooth", "L": 32},
+        (0.0, 0.001, 0.003, 0.01),
+        tuple(np.round(np.arange(0.16, 0.035, -0.01), 2)),
+        0.02,
+        "auto",
+        HAM_ACCURACY,
+        False,
+        0.15,
+    ),
+    "ham_cuspy": Scene(
+        "hamiltonian",
+        {"potential": "cuspy", "L": 32},
+        (0.0, 0.0001, 0.0003, 0.001, 0.003),
+        tuple(np.round(np.arange(0.68, 0.435, -0.02), 2)),
+        0.02,
+        "auto",
+        HAM_ACCURACY,
+        False,
+        0.66,
+    ),
+}
+ESTIMATES = {
+    "sigma_c": ("T0", "sigma_c", "sigma_c_boot_err"),
+    "beta": ("T0", "beta", "beta_boot_err"),
+    "psi": ("collapse", "psi", "psi_err"),
+    "inv_alpha": ("collapse", "inv_alpha", "inv_alpha_err"),
+}
 
 
 def _points(scene: Scene, seed: int) -> list[dict]:
@@ -95,16 +128,34 @@ def reproduce(scene: Scene, seed: int, exact_hold: bool = False) -> dict:
     curves = flow_curve(pd.DataFrame(rows).assign(scene="s"))
     t0 = fit_t0(curves, sigma_max=scene.sigma_max, shape=scene.t0_shape)
     hold = {"sigma_c": t0["sigma_c"], "sigma_c_err": 0.0 if exact_hold else t0["sigma_c_boot_err"]}
-    collapse, _ = fit_collapse(select(curves, sigma_max=scene.sigma_max), grid=15, n_boot=100, boot_grid=7,
-                               window_boot=30, **(hold if scene.hold_sigma_c else {}))  # fmt: skip
+    collapse, _ = fit_collapse(
+        select(curves, sigma_max=scene.sigma_max),
+        grid=15,
+        n_boot=100,
+        boot_grid=7,
+        window_boot=30,
+        **(hold if scene.hold_sigma_c else {}),
+    )
     fits = {"T0": t0, "collapse": collapse}
-    estimates = {f"{name}{suffix}": fits[fit][key] for name, (fit, *keys) in ESTIMATES.items()
-                 for suffix, key in zip(("", "_err"), keys, strict=True)}  # fmt: skip
-    points = {f"T0_{name}_{j}": row[k] for j, row in enumerate(r for r in rows if r["T"] == 0)
-              for name, k in (("value", row["observable"]), ("err", f"{row['observable']}_err"))}  # fmt: skip
+    estimates = {
+        f"{name}{suffix}": fits[fit][key]
+        for name, (fit, *keys) in ESTIMATES.items()
+        for suffix, key in zip(("", "_err"), keys, strict=True)
+    }
+    points = {
+        f"T0_{name}_{j}": row[k]
+        for j, row in enumerate(r for r in rows if r["T"] == 0)
+        for name, k in (("value", row["observable"]), ("err", f"{row['observable']}_err"))
+    }
     window = {f"{k}_window_sys": collapse[f"{k}_window_sys"] for k in ("psi", "inv_alpha")}
-    return {"seed": seed, **estimates, **window, "S_min": collapse["S_min"], "error_scale": collapse["error_scale"],
-            **points}  # fmt: skip
+    return {
+        "seed": seed,
+        **estimates,
+        **window,
+        "S_min": collapse["S_min"],
+        "error_scale": collapse["error_scale"],
+        **points,
+    }
 
 
 def coverage(table: pd.DataFrame) -> pd.DataFrame:
@@ -113,8 +164,11 @@ def coverage(table: pd.DataFrame) -> pd.DataFrame:
     out = []
     R = len(table)
     errors = {name: table[f"{name}_err"] for name in ESTIMATES}
-    errors |= {f"{k} + window": np.hypot(table[f"{k}_err"], table[f"{k}_window_sys"]) for k in ("psi", "inv_alpha")
-               if f"{k}_window_sys" in table}  # fmt: skip
+    errors |= {
+        f"{k} + window": np.hypot(table[f"{k}_err"], table[f"{k}_window_sys"])
+        for k in ("psi", "inv_alpha")
+        if f"{k}_window_sys" in table
+    }
     for name, stated in errors.items():
         x, err = table[name.removesuffix(" + window")].to_numpy(float), stated.to_numpy(float)
         if not np.isfinite(x).all():
@@ -123,17 +177,31 @@ def coverage(table: pd.DataFrame) -> pd.DataFrame:
         others = (x.sum() - x) / (R - 1)
         spread_others = np.array([np.median(np.delete(err, i)) for i in range(R)]) / np.sqrt(R - 1)
         within = np.abs(x - others) <= np.sqrt(err**2 + spread_others**2)
-        out.append({"estimate": name, "mean": x.mean(), "std": r["scatter"], "median_err": np.median(err),
-                    "ratio": r["ratio"], "ratio_lo": r["ratio_low"], "ratio_hi": r["ratio_high"],
-                    "coverage": within.mean()})  # fmt: skip
+        out.append(
+            {
+                "estimate": name,
+                "mean": x.mean(),
+                "std": r["scatter"],
+                "median_err": np.median(err),
+                "ratio": r["ratio"],
+                "ratio_lo": r["ratio_low"],
+                "ratio_hi": r["ratio_high"],
+                "coverage": within.mean(),
+            }
+        )
     return pd.DataFrame(out)
 
 
 def point_scatter(table: pd.DataFrame, rates) -> pd.DataFrame:
     """The T = 0 points' own scatter ratio over the reproductions, driving value by value (where
     every reproduction has an error: not at stresses below sigma_c, where gdot is 0)."""
-    return pd.DataFrame([{"drive": g} | scatter_ratio(table[f"T0_value_{j}"], table[f"T0_err_{j}"])
-                         for j, g in enumerate(rates) if (table[f"T0_err_{j}"] > 0).all()])  # fmt: skip
+    return pd.DataFrame(
+        [
+            {"drive": g} | scatter_ratio(table[f"T0_value_{j}"], table[f"T0_err_{j}"])
+            for j, g in enumerate(rates)
+            if (table[f"T0_err_{j}"] > 0).all()
+        ]
+    )
 
 
 def main() -> None:

@@ -35,8 +35,18 @@ def run(task):
     system = PTSystem(params, T, gdot, point_rng(1, f"{T:g}", f"{gdot:g}", f"{dt:g}", f"{eps:g}", law))
     cpu = time.process_time()
     res = run_to_steady_state(system, accuracy(rel_err=rel_err, t_max=5e7, min_eff=50))
-    return {"potential": potential, "T": T, "gdot": gdot, "noise_law": law, "dt": dt, "eps": eps, "sigma": res.mean,
-            "sigma_err": res.stderr, "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
+    return {
+        "potential": potential,
+        "T": T,
+        "gdot": gdot,
+        "noise_law": law,
+        "dt": dt,
+        "eps": eps,
+        "sigma": res.mean,
+        "sigma_err": res.stderr,
+        "stop_reason": res.stop_reason,
+        "cpu_s": time.process_time() - cpu,
+    }
 
 
 def main():
@@ -70,9 +80,20 @@ def main():
                     if value != ref_value
                     else 0.0
                 )
-                rows.append({"potential": pot, "T": T, "gdot": gdot, "noise_law": law, "vary": var, "value": value,
-                             "sigma": r["sigma"], "sigma_err": r["sigma_err"], "shift_in_sigmas": z,
-                             "cpu_s": r["cpu_s"]})  # fmt: skip
+                rows.append(
+                    {
+                        "potential": pot,
+                        "T": T,
+                        "gdot": gdot,
+                        "noise_law": law,
+                        "vary": var,
+                        "value": value,
+                        "sigma": r["sigma"],
+                        "sigma_err": r["sigma_err"],
+                        "shift_in_sigmas": z,
+                        "cpu_s": r["cpu_s"],
+                    }
+                )
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".4g"))
     write_table(table, args.out, depends=DEPENDS)

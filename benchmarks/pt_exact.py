@@ -58,8 +58,18 @@ def cost_study(args) -> pd.DataFrame:
         for gdot in args.gdot:
             res, cpu = run_point(params(args.a, EXACT), T, gdot, args.rel_err)
             euler = euler_cost_per_time(args.a, T, gdot) * res.t_sim
-            rows.append({"T": T, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr, "t_sim": res.t_sim,
-                         "exact_cpu_s": cpu, "euler_cpu_s": euler, "speedup": euler / cpu})  # fmt: skip
+            rows.append(
+                {
+                    "T": T,
+                    "gdot": gdot,
+                    "sigma": res.mean,
+                    "sigma_err": res.stderr,
+                    "t_sim": res.t_sim,
+                    "exact_cpu_s": cpu,
+                    "euler_cpu_s": euler,
+                    "speedup": euler / cpu,
+                }
+            )
             print(rows[-1], flush=True)
     return pd.DataFrame(rows)
 
@@ -73,8 +83,16 @@ def dt_study(args) -> pd.DataFrame:
         for rule in rules:
             p = params(args.a, rule)
             res, cpu = run_point(p, 0.0, gdot, args.rel_err)
-            rows.append({"gdot": gdot, "integrator": rule["integrator"], "dt": pt.step_length(p, gdot),
-                         "sigma": res.mean, "sigma_err": res.stderr, "cpu_s": cpu})  # fmt: skip
+            rows.append(
+                {
+                    "gdot": gdot,
+                    "integrator": rule["integrator"],
+                    "dt": pt.step_length(p, gdot),
+                    "sigma": res.mean,
+                    "sigma_err": res.stderr,
+                    "cpu_s": cpu,
+                }
+            )
             print(rows[-1], flush=True)
     return pd.DataFrame(rows)
 

@@ -60,9 +60,16 @@ def main():
     for m in ms:
         coarse_jumps = fine_jumps.reshape(-1, m).sum(axis=1) / m ** params["H"]
         diff = block_sigmas(params, args.gdot, m * args.fine_dt, coarse_jumps) - fine
-        rows.append({"potential": args.potential, "gdot": args.gdot, "dt": m * args.fine_dt,
-                     "sigma_fine": fine.mean(), "shift": diff.mean(),
-                     "shift_err": diff.std(ddof=1) / np.sqrt(BATCHES)})  # fmt: skip
+        rows.append(
+            {
+                "potential": args.potential,
+                "gdot": args.gdot,
+                "dt": m * args.fine_dt,
+                "sigma_fine": fine.mean(),
+                "shift": diff.mean(),
+                "shift_err": diff.std(ddof=1) / np.sqrt(BATCHES),
+            }
+        )
     table = pd.DataFrame(rows)
     print(table.to_markdown(index=False, floatfmt=".5g"))
     write_table(table, args.out, depends=DEPENDS)

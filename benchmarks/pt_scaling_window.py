@@ -33,15 +33,32 @@ THEORY_BETA = {"cuspy": 1.5, "smooth": 2.0, "omega": 11 / 6}
 
 def run(task):
     potential, a, k0, gdot, rel_err, t_max, dt, law, exact = task
-    params = model_defaults("pt") | {"potential": potential, "a": a, "b": 1.0, "k0": k0, "eps": 1e-9, "dt": dt,
-                                     "noise_law": law}  # fmt: skip
+    params = model_defaults("pt") | {
+        "potential": potential,
+        "a": a,
+        "b": 1.0,
+        "k0": k0,
+        "eps": 1e-9,
+        "dt": dt,
+        "noise_law": law,
+    }
     if exact:
         params |= {"integrator": "exact", "dt": 0.05, "dt_rate_exponent": 1 / 3}
     cpu = time.process_time()
     res = run_to_steady_state(pt.make_system(params, 0.0, gdot, 1), accuracy(rel_err=rel_err, t_max=t_max))
-    return {"noise_law": law, "a": a, "k0": k0, "T": 0.0, "gdot": gdot, "sigma": res.mean, "sigma_err": res.stderr,
-            "sigma_minus_drift": res.mean - params["b"] * gdot, "observable": "sigma",
-            "stop_reason": res.stop_reason, "cpu_s": time.process_time() - cpu}  # fmt: skip
+    return {
+        "noise_law": law,
+        "a": a,
+        "k0": k0,
+        "T": 0.0,
+        "gdot": gdot,
+        "sigma": res.mean,
+        "sigma_err": res.stderr,
+        "sigma_minus_drift": res.mean - params["b"] * gdot,
+        "observable": "sigma",
+        "stop_reason": res.stop_reason,
+        "cpu_s": time.process_time() - cpu,
+    }
 
 
 def main():
@@ -58,8 +75,13 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default="results/benchmarks/pt_scaling_window", help="PREFIX_{points,fits}.parquet")
     args = ap.parse_args()
-    tasks = [(args.potential, a, k0, g, args.rel_err, args.t_max, args.dt, law, args.exact)
-             for law in args.noise_law for a in args.a for k0 in args.k0 for g in args.gdot]  # fmt: skip
+    tasks = [
+        (args.potential, a, k0, g, args.rel_err, args.t_max, args.dt, law, args.exact)
+        for law in args.noise_law
+        for a in args.a
+        for k0 in args.k0
+        for g in args.gdot
+    ]
     with ProcessPoolExecutor(args.jobs) as pool:
         points = pd.DataFrame(pool.map(run, tasks))
     print(points.drop(columns=["T", "observable"]).to_markdown(index=False, floatfmt=".5g"))
@@ -67,10 +89,20 @@ def main():
     for (law, a, k0), curve in points.groupby(["noise_law", "a", "k0"]):
         try:
             fit = fit_t0(curve, n_boot=100)
-            rows.append({"noise_law": law, "a": a, "k0": k0, "sigma_c": fit["sigma_c"], "beta": fit["beta"],
-                         "beta_err": fit["beta_boot_err"], "theory_beta": THEORY_BETA[args.potential],
-                         "points": f"{fit['n_points']}/{fit['n_candidates']}", "gdot_max": fit["gdot_max"],
-                         "cpu_s": curve["cpu_s"].sum()})  # fmt: skip
+            rows.append(
+                {
+                    "noise_law": law,
+                    "a": a,
+                    "k0": k0,
+                    "sigma_c": fit["sigma_c"],
+                    "beta": fit["beta"],
+                    "beta_err": fit["beta_boot_err"],
+                    "theory_beta": THEORY_BETA[args.potential],
+                    "points": f"{fit['n_points']}/{fit['n_candidates']}",
+                    "gdot_max": fit["gdot_max"],
+                    "cpu_s": curve["cpu_s"].sum(),
+                }
+            )
         except Refused as err:
             rows.append({"noise_law": law, "a": a, "k0": k0, "refused": str(err)})
     print()

@@ -46,8 +46,9 @@ def scaling_function(x, beta, width=0.5):
     return (width * np.logaddexp(0.0, x / width)) ** beta
 
 
-def collapsing_curves(rng, psi=4 / 3, inv_alpha=2 / 3, sigma_c=0.1, measured="gdot", temps=(0.001, 0.003, 0.01),
-                      n=16, noise=0.02) -> pd.DataFrame:  # fmt: skip
+def collapsing_curves(
+    rng, psi=4 / 3, inv_alpha=2 / 3, sigma_c=0.1, measured="gdot", temps=(0.001, 0.003, 0.01), n=16, noise=0.02
+) -> pd.DataFrame:
     """Flow curves obeying gdot = T^psi G((sigma - sigma_c) / T^(1/alpha)) exactly, G of
     :func:`scaling_function` with beta = psi / (1/alpha), then noisy: imposed sigma with gdot
     measured (relative error ``noise``), or imposed gdot with sigma measured (absolute error ``noise / 20``)."""

@@ -41,7 +41,7 @@ BAD = {
         (("scenes", "pt_cuspy", "theory", "paper", "tau"), 1.0),
         ["scenes.pt_cuspy.theory.paper", "tau"],
     ),
-}  # fmt: skip
+}
 
 
 @pytest.mark.parametrize("case", sorted(BAD))
@@ -87,11 +87,17 @@ def test_the_analysis_defaults_are_the_schema_s():
     from yielding.analysis.fits import fit_t0
 
     defs = ycfg.load_schema()["$defs"]
-    figure = next(b["then"]["properties"] for b in defs["figure"]["allOf"]
-                  if b["if"]["properties"]["kind"].get("const") == "collapse_quality")  # fmt: skip
+    figure = next(
+        b["then"]["properties"]
+        for b in defs["figure"]["allOf"]
+        if b["if"]["properties"]["kind"].get("const") == "collapse_quality"
+    )
     fit_T0 = defs["scene"]["properties"]["fit_T0"]["properties"]
-    pairs = [(selected_rows, {k: k for k in COLLAPSE_SELECTION}, figure),
-             (fit_collapse, COLLAPSE_SEARCH, figure), (fit_t0, {k: k for k in fit_T0}, fit_T0)]  # fmt: skip
+    pairs = [
+        (selected_rows, {k: k for k in COLLAPSE_SELECTION}, figure),
+        (fit_collapse, COLLAPSE_SEARCH, figure),
+        (fit_t0, {k: k for k in fit_T0}, fit_T0),
+    ]
     checked = 0
     for func, names, props in pairs:
         signature = inspect.signature(func).parameters

@@ -90,11 +90,13 @@ def test_a_value_past_its_range_is_refused_with_the_range(group, key, value):
         ({"type": "number", "minimum": 0}, "a number >= 0"),
         ({"type": "number", "exclusiveMinimum": 0}, "a number > 0"),
         ({"type": "integer", "minimum": 2, "maximum": 8192}, "an integer in [2, 8192]"),
-        ({"type": "array", "minItems": 1, "items": {"type": "number", "exclusiveMinimum": 0}},
-         "a list of at least 1 item, each a number > 0"),
+        (
+            {"type": "array", "minItems": 1, "items": {"type": "number", "exclusiveMinimum": 0}},
+            "a list of at least 1 item, each a number > 0",
+        ),
         ({"enum": ["cuspy", "smooth"]}, "one of ['cuspy', 'smooth']"),
     ],
-)  # fmt: skip
+)
 def test_allowed_values_in_words(schema, words):
     assert ycfg.allowed(schema) == words
 
@@ -244,10 +246,12 @@ CLI_CASES = {
         yaml.safe_dump(mutated(("scenes", "epm_inst", "params", "alpha"), 0.0)),
         ["scenes.epm_inst.params.alpha = 0.0", "in (0, 10]"],
     ),
-    "NaN temperature": ("scenes:\n  s: {model: pt, temperatures: [.nan], gdot: [0.1], seed: 1}\nfigures: {}\n",
-                        ["scenes.s.temperatures[0] = nan", "finite"]),
+    "NaN temperature": (
+        "scenes:\n  s: {model: pt, temperatures: [.nan], gdot: [0.1], seed: 1}\nfigures: {}\n",
+        ["scenes.s.temperatures[0] = nan", "finite"],
+    ),
     "malformed YAML": ("scenes: {pt: [unclosed\n", ["not valid YAML"]),
-}  # fmt: skip
+}
 
 
 @pytest.mark.parametrize("case", sorted(CLI_CASES))

@@ -77,8 +77,11 @@ def test_a_checkpoint_of_another_point_is_ignored(tmp_path):
 def _plain(system) -> dict:
     """Every array and scalar attribute of ``system`` but its declared scratch (what could carry
     the run's state)."""
-    return {k: v for k, v in vars(system).items()
-            if isinstance(v, (np.ndarray, bool, int, float, np.generic)) and k not in system.SCRATCH}  # fmt: skip
+    return {
+        k: v
+        for k, v in vars(system).items()
+        if isinstance(v, (np.ndarray, bool, int, float, np.generic)) and k not in system.SCRATCH
+    }
 
 
 @pytest.mark.parametrize("case", sorted(CASES))

@@ -32,8 +32,9 @@ def test_measure_is_near_one_at_the_truth_and_large_away_from_it(case):
 @pytest.mark.parametrize("case", [PT_LIKE, HAM_LIKE], ids=["gdot imposed", "sigma imposed"])
 def test_fit_recovers_known_exponents_and_sigma_c(case):
     curves = select(collapsing_curves(np.random.default_rng(2), n=24, **case))
-    fit, table = fit_collapse(curves, grid=9, n_boot=30, boot_grid=7, theory=(case["psi"], case["inv_alpha"]),
-                              window_boot=0)  # fmt: skip
+    fit, table = fit_collapse(
+        curves, grid=9, n_boot=30, boot_grid=7, theory=(case["psi"], case["inv_alpha"]), window_boot=0
+    )
     for key, truth in zip(("psi", "inv_alpha", "sigma_c"), _truth(case), strict=True):
         assert abs(fit[key] - truth) < 4 * fit[f"{key}_err"], (key, fit[key], fit[f"{key}_err"])
     assert fit["psi_err"] < 0.1 * case["psi"] and not fit["at_bound"]
@@ -95,8 +96,10 @@ def test_refuses_too_few_points():
 
 def test_refuses_curves_whose_scaled_ranges_never_overlap():
     """Strain rates 1e-6 at T = 0.01 and 1 at T = 0.02: gdot / T^psi overlap only at psi = 20."""
-    parts = [flow_table(T, np.geomspace(g, 2 * g, 4), 0.5 + 0.01 * np.arange(4), "sigma", 0.001)
-             for T, g in ((0.01, 1e-6), (0.02, 1.0))]  # fmt: skip
+    parts = [
+        flow_table(T, np.geomspace(g, 2 * g, 4), 0.5 + 0.01 * np.arange(4), "sigma", 0.001)
+        for T, g in ((0.01, 1e-6), (0.02, 1.0))
+    ]
     curves = select(pd.concat(parts, ignore_index=True))
     with pytest.raises(ValueError, match=r"scaled ranges of the curves do not overlap .* psi in \[0.25, 2.5\]"):
         fit_collapse(curves, **SMALL)
@@ -117,8 +120,11 @@ def test_window_variants_leave_out_one_edge_each():
     rates = np.unique(curves.imposed)
     variants = window_variants(curves)
     assert {k: len(v.T) for k, v in variants.items()} == {
-        "without the highest T": 32, "without the lowest T": 32,
-        "without the top imposed values": 36, "without the bottom imposed values": 36}  # fmt: skip
+        "without the highest T": 32,
+        "without the lowest T": 32,
+        "without the top imposed values": 36,
+        "without the bottom imposed values": 36,
+    }
     assert variants["without the highest T"].T.max() == 0.003 and variants["without the lowest T"].T.min() == 0.003
     assert variants["without the top imposed values"].imposed.max() == rates[-5]
     assert variants["without the bottom imposed values"].imposed.min() == rates[4]
@@ -133,9 +139,15 @@ def test_window_systematic_is_the_shift_beyond_what_the_smaller_data_explain():
     is left out. The shifts' correlation is that of (d psi, d 1/alpha) over the variants."""
     fit = {"psi": 0.7, "psi_err": 0.04, "inv_alpha": 0.5, "inv_alpha_err": 0.01}
     e = np.hypot(0.04, 0.03)
-    variants = pd.DataFrame({"psi": [0.7, 0.75, 0.71, 2.5], "psi_err": [0.04, e, e, 0.01],
-                             "inv_alpha": [0.5, 0.5, 0.5, 1.0], "inv_alpha_err": [0.01] * 4,
-                             "at_bound": [False, False, False, True]})  # fmt: skip
+    variants = pd.DataFrame(
+        {
+            "psi": [0.7, 0.75, 0.71, 2.5],
+            "psi_err": [0.04, e, e, 0.01],
+            "inv_alpha": [0.5, 0.5, 0.5, 1.0],
+            "inv_alpha_err": [0.01] * 4,
+            "at_bound": [False, False, False, True],
+        }
+    )
     sys = window_systematic(fit, variants)
     assert sys["n_window_variants"] == 3 and sys["inv_alpha_window_sys"] == 0.0
     assert sys["psi_window_sys"] == pytest.approx(np.sqrt(0.04**2 / 3))

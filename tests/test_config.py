@@ -151,8 +151,12 @@ def test_simulate_help_lists_models_and_defaults(capsys):
         assert word in text
 
 
-SECTIONS = {"pt_params": "### The Prandtl-Tomlinson model", "hamiltonian_params": "### The Hamiltonian model",
-            "epm_params": "### The elasto-plastic model", "accuracy": "### Accuracy"}  # fmt: skip
+SECTIONS = {
+    "pt_params": "### The Prandtl-Tomlinson model",
+    "hamiltonian_params": "### The Hamiltonian model",
+    "epm_params": "### The elasto-plastic model",
+    "accuracy": "### Accuracy",
+}
 
 
 @pytest.mark.parametrize("group", sorted(SECTIONS))

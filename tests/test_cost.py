@@ -19,15 +19,28 @@ PT = {"potential": "cuspy", "integrator": "exact", "dt": 0.05, "dt_rate_exponent
 
 
 def scene(temperatures, gdot, rel_err=0.02, t_max=1e6, model="pt", **params) -> dict:
-    return ycfg.validate({"scenes": {"s": {"model": model, "params": params, "temperatures": temperatures,
-                                           "gdot": gdot, "seed": 1, "accuracy": {"rel_err": rel_err, "t_max": t_max}}},
-                          "figures": {}})  # fmt: skip
+    return ycfg.validate(
+        {
+            "scenes": {
+                "s": {
+                    "model": model,
+                    "params": params,
+                    "temperatures": temperatures,
+                    "gdot": gdot,
+                    "seed": 1,
+                    "accuracy": {"rel_err": rel_err, "t_max": t_max},
+                }
+            },
+            "figures": {},
+        }
+    )
 
 
 def records(rows) -> pd.DataFrame:
     """Records of scene ``s``: (T, gdot, wall_s, t_sim, stop_reason, target_rel_err[, L])."""
-    table = pd.DataFrame(rows, columns=["T", "gdot", "wall_s", "t_sim", "stop_reason", "target_rel_err", "L"][
-        : len(rows[0])])  # fmt: skip
+    table = pd.DataFrame(
+        rows, columns=["T", "gdot", "wall_s", "t_sim", "stop_reason", "target_rel_err", "L"][: len(rows[0])]
+    )
     if "L" not in table:
         table["L"] = np.nan
     model = "pt" if table["L"].isna().all() else "epm"
@@ -48,14 +61,24 @@ def test_along_a_power_law_the_estimate_is_the_power_law():
 def test_beyond_the_records_one_slow_point_does_not_tilt_the_extension():
     """wall = 1/gdot at 1e-3 and 1e-1, ten times that at 1e-2 (a cold compile, say): beyond 1e-1
     the least-squares slope (-1 here) gives 1 at gdot = 1; the last segment's (-2) would give 0.1."""
-    recs = records([(0, 1e-3, 1000.0, 1e4, "t_max", 0.02), (0, 1e-2, 1000.0, 1e4, "t_max", 0.02),
-                    (0, 1e-1, 10.0, 1e3, "t_max", 0.02)])  # fmt: skip
+    recs = records(
+        [
+            (0, 1e-3, 1000.0, 1e4, "t_max", 0.02),
+            (0, 1e-2, 1000.0, 1e4, "t_max", 0.02),
+            (0, 1e-1, 10.0, 1e3, "t_max", 0.02),
+        ]
+    )
     assert one(scene([0], [1.0]), recs)["seconds"] == pytest.approx(1.0)
 
 
 def test_between_temperatures_the_estimate_is_linear_in_log_T_and_T0_reads_only_T0():
-    recs = records([(0.001, 1e-2, 1.0, 1e3, "t_max", 0.02), (0.01, 1e-2, 10.0, 1e3, "t_max", 0.02),
-                    (0, 1e-2, 77.0, 1e3, "t_max", 0.02)])  # fmt: skip
+    recs = records(
+        [
+            (0.001, 1e-2, 1.0, 1e3, "t_max", 0.02),
+            (0.01, 1e-2, 10.0, 1e3, "t_max", 0.02),
+            (0, 1e-2, 77.0, 1e3, "t_max", 0.02),
+        ]
+    )
     assert one(scene([10**-2.5], [1e-2]), recs)["seconds"] == pytest.approx(10**0.5)
     assert one(scene([0], [1e-2]), recs)["seconds"] == pytest.approx(77.0)
 

@@ -113,7 +113,12 @@ def test_the_results_page_carries_the_runs_numbers_and_the_site_builds(ci_run, t
     settings = yaml.safe_load((ROOT / "mkdocs.yml").read_text())
     (tmp_path / "mkdocs.yml").write_text(yaml.safe_dump(settings | {"docs_dir": "docs", "site_dir": "site"}))
     mkdocs = Path(sys.executable).parent / "mkdocs"
-    proc = subprocess.run([str(mkdocs), "build", "--strict", "--quiet"], cwd=tmp_path, capture_output=True, text=True,
-                          env={"NO_MKDOCS_2_WARNING": "1", "PATH": "/usr/bin:/bin"})  # fmt: skip
+    proc = subprocess.run(
+        [str(mkdocs), "build", "--strict", "--quiet"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env={"NO_MKDOCS_2_WARNING": "1", "PATH": "/usr/bin:/bin"},
+    )
     assert proc.returncode == 0 and "WARNING" not in proc.stderr, proc.stderr
     assert (tmp_path / "site" / "results" / "index.html").exists()

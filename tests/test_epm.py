@@ -42,8 +42,9 @@ def test_self_term_reaches_its_continuum_limit():
     assert 3.5 < gap[64] / gap[128] < 4.5 and 3.5 < gap[128] / gap[256] < 4.5
 
 
-@pytest.mark.parametrize(("plastic_strain", "kappa"), [("sigma", 1.0), ("sigma", 0.6), ("sigma/g0", 1.0),
-                                                       ("sigma/g0", 0.6)])  # fmt: skip
+@pytest.mark.parametrize(
+    ("plastic_strain", "kappa"), [("sigma", 1.0), ("sigma", 0.6), ("sigma/g0", 1.0), ("sigma/g0", 0.6)]
+)
 def test_a_lone_instantaneous_event_moves_its_site_and_the_mean_exactly(plastic_strain, kappa):
     """A lone event of plastic strain sigma_i (the default, the paper's): the site keeps
     (1 - g0) sigma_i, the mean drops by kappa sigma_i / N. Of plastic strain sigma_i / g0 (the
@@ -99,8 +100,9 @@ def waiting_steps(sampler, x, T, alpha, dt, n, x_cut, p_cut, seed=0):
             while not activation._activate(s, sy, active, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, marks):
                 k += 1
         else:
-            k, kind, _ = stretch._quiet_stretch(s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks,
-                                                *stretch.stretch_scratch(1))  # fmt: skip
+            k, kind, _ = stretch._quiet_stretch(
+                s, sy, 0, 0.0, rng, T, alpha, dt, x_cut, p_cut, True, 10**12, marks, *stretch.stretch_scratch(1)
+            )
             assert kind == stretch.THERMAL
         out[r] = k
     return out
@@ -181,8 +183,9 @@ def test_event_sampler_finds_the_first_crossing_among_its_near_sites():
         for cap in (110, 10**6):
             assert (cap * v <= stretch.LOOK * x_cut) == (cap == 110)
             marks = np.zeros(s.size, dtype=np.bool_)
-            k, kind, _ = stretch._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, cap, marks,
-                                                *stretch.stretch_scratch(s.size))  # fmt: skip
+            k, kind, _ = stretch._quiet_stretch(
+                s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, cap, marks, *stretch.stretch_scratch(s.size)
+            )
             assert (k, kind) == (first, stretch.ATHERMAL) and not marks.any()
 
 
@@ -205,8 +208,9 @@ def test_a_step_after_a_stretch_draws_as_a_full_activation_pass():
         marks = [np.zeros(s.size, dtype=np.bool_) for _ in range(2)]
         rngs = [np.random.default_rng(k) for _ in range(2)]
         n_all = activation._activate(s, sy, active, k * v, rngs[0], T, alpha, dt, x_cut, p_cut, True, marks[0])
-        n_listed = activation._activate_listed(s, sy, active, k * v, rngs[1], T, alpha, dt, x_cut, p_cut, near, m,
-                                               marks[1])  # fmt: skip
+        n_listed = activation._activate_listed(
+            s, sy, active, k * v, rngs[1], T, alpha, dt, x_cut, p_cut, near, m, marks[1]
+        )
         assert n_all == n_listed == marks[0].sum() > 1 and marks[0][100]
         assert np.array_equal(marks[0], marks[1]) and rngs[0].bit_generator.state == rngs[1].bit_generator.state
 
@@ -302,8 +306,25 @@ def test_a_zero_temperature_step_of_finite_events_starts_the_crossing_sites_in_s
     new = np.flatnonzero(~active & (sy - (s + load) <= 0.0))
     want_off = off.copy()
     want_off[new] = step + np.maximum(1, np.ceil(np.random.default_rng(2).standard_exponential(len(new)) / rate)) - 1
-    started, k = activation._finite_sources(s, sy, active, off, load, step, np.random.default_rng(2), 0.0, 2.0, 0.05,
-                                            0.0, 0.0, False, rate, src, bits, wheel)  # fmt: skip
+    started, k = activation._finite_sources(
+        s,
+        sy,
+        active,
+        off,
+        load,
+        step,
+        np.random.default_rng(2),
+        0.0,
+        2.0,
+        0.05,
+        0.0,
+        0.0,
+        False,
+        rate,
+        src,
+        bits,
+        wheel,
+    )
     assert 0 < started == len(new) < n // 2 and k == active.sum()
     assert active[new].all() and np.array_equal(off, want_off)
     assert np.array_equal(src, np.where(active, s + load, 0.0))
@@ -402,17 +423,34 @@ def test_real_space_and_fft_updates_agree(mark):
         s = s0.copy()
         system._src[:] = src
         fft = system.fft
-        total, used_fft, marked = release._propagate(s, system._src, idx, idx.size, 1.0, fft.real, k_real, fft.plans,
-                                                 fft.spectrum_reals, fft.kernel_reals, system._field, sy, marks,
-                                                 load, mark, math.fsum(s), fft.real.sum())  # fmt: skip
+        total, used_fft, marked = release._propagate(
+            s,
+            system._src,
+            idx,
+            idx.size,
+            1.0,
+            fft.real,
+            k_real,
+            fft.plans,
+            fft.spectrum_reals,
+            fft.kernel_reals,
+            system._field,
+            sy,
+            marks,
+            load,
+            mark,
+            math.fsum(s),
+            fft.real.sum(),
+        )
         assert used_fft == (k_real == 0) and total == pytest.approx(math.fsum(s), abs=1e-12)
         at_threshold = (sy - (s + load) <= 0.0) & mark  # marked by the pass, as the activation step would
         assert np.array_equal(marks, at_threshold) and marked == at_threshold.sum() and (marked > 0 or not mark)
         fields.append(s)
     np.testing.assert_allclose(fields[0], fields[1], rtol=0, atol=1e-13)
     G = eshelby_kernel(L, q0=-1.0)
-    np.testing.assert_allclose(fields[0] - s0, np.fft.irfft2(G * np.fft.rfft2(src.reshape(L, L)), s=(L, L)).reshape(-1),
-                               rtol=0, atol=1e-13)  # fmt: skip
+    np.testing.assert_allclose(
+        fields[0] - s0, np.fft.irfft2(G * np.fft.rfft2(src.reshape(L, L)), s=(L, L)).reshape(-1), rtol=0, atol=1e-13
+    )
 
 
 def test_fixed_step_relaxation_converges_as_dt_goes_to_zero():

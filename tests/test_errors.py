@@ -10,17 +10,33 @@ from conftest import ROOT, snakemake_call
 
 CLI_CASES = {
     "missing Parquet": (["show", "nonexist.parquet"], "no such file: nonexist.parquet"),
-    "missing state": (["simulate", "pt", "gdot=0.01", "--state-in", "nope.npz", "--out", "x.parquet"],
-                      "no such file: nope.npz"),
+    "missing state": (
+        ["simulate", "pt", "gdot=0.01", "--state-in", "nope.npz", "--out", "x.parquet"],
+        "no such file: nope.npz",
+    ),
     "missing driving value": (["simulate", "pt", "T=0.01", "--out", "x.parquet"], "gdot=VALUE is required"),
     "unknown key": (["simulate", "pt", "gdot=0.01", "Lx=3", "--out", "x.parquet"], "key 'Lx' is unknown"),
     "not Parquet": (["fit-t0", "notes.txt", "--out", "f.parquet"], "not a readable Parquet file"),
-    "missing flow curve": (["fit-collapse", "nope.parquet", "--out", "f.parquet", "--landscape", "l.parquet"],
-                           "no such file: nope.parquet"),
-    "missing fit": (["fit-master-curve", "nope.parquet", "nope_t0.parquet", "--psi", "1", "--inv-alpha", "0.5",
-                     "--out", "f.parquet"], "no such file: nope"),
+    "missing flow curve": (
+        ["fit-collapse", "nope.parquet", "--out", "f.parquet", "--landscape", "l.parquet"],
+        "no such file: nope.parquet",
+    ),
+    "missing fit": (
+        [
+            "fit-master-curve",
+            "nope.parquet",
+            "nope_t0.parquet",
+            "--psi",
+            "1",
+            "--inv-alpha",
+            "0.5",
+            "--out",
+            "f.parquet",
+        ],
+        "no such file: nope",
+    ),
     "missing config": (["check-config", "nope.yaml"], "nope.yaml"),
-}  # fmt: skip
+}
 
 
 @pytest.mark.parametrize("case", sorted(CLI_CASES))

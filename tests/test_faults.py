@@ -41,8 +41,9 @@ RUN_DEPENDENT = ["wall_s", "cpu_s", "created_utc", "host"]
 
 def start(exe, work, *args, **environ):
     cmd, env = snakemake_call(exe, work, "--configfile", str(work / "config.yaml"), "--cores", "1", *args)
-    return subprocess.Popen(cmd, env=env | environ, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)  # fmt: skip
+    return subprocess.Popen(
+        cmd, env=env | environ, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
 
 
 def run(exe, work, *args, **environ):

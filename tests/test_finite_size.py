@@ -64,11 +64,11 @@ def test_the_families_of_a_config_and_their_errors():
     config = ycfg.validate(yaml.safe_load((ROOT / "config" / "sizes.yaml").read_text()))
     found = fs.families(config)
     assert [L for _, L in found["ham_cuspy"]] == [32, 48, 64, 96]
-    assert found["epm_inst"][-1] == ("epm_inst_L512", 512)
+    assert [L for _, L in found["epm_finite"]] == [32, 48, 64, 96] and set(found) == set(config["study"])
     for families, message in (
         ({"x": ["ham_cuspy", "nope"]}, "no such scene"),
-        ({"x": ["ham_cuspy", "epm_inst_L64"]}, "one lattice model"),
-        ({"x": ["epm_inst_L64", "epm_inst_L64"]}, "one L"),
+        ({"x": ["ham_cuspy", "epm_finite"]}, "one lattice model"),
+        ({"x": ["epm_finite", "epm_finite"]}, "one L"),
     ):
         bad = config | {"finite_size": {"omega": 1.0, "families": families}}
         with pytest.raises(ycfg.ConfigError, match=message):
@@ -99,8 +99,16 @@ def test_the_sizes_target_plans_every_size_and_nothing_else(snakemake_exe, tmp_p
 
 
 def _row(x_inf, err, c, theory, quantity="beta", omega=1.0, stable=True, p_value=0.5):
-    return {"quantity": quantity, "x_inf": x_inf, "x_inf_err": err, "c": c, "omega": omega, "theory": theory,
-            "stable": stable, "p_value": p_value}  # fmt: skip
+    return {
+        "quantity": quantity,
+        "x_inf": x_inf,
+        "x_inf_err": err,
+        "c": c,
+        "omega": omega,
+        "theory": theory,
+        "stable": stable,
+        "p_value": p_value,
+    }
 
 
 def test_the_answer_reads_the_trend_against_the_tolerance():

@@ -43,8 +43,9 @@ def records() -> list:
     master = fit_master_curve(x, y, 0.01 * y, 0.5)
     T, gdot = (a.ravel() for a in np.meshgrid([0.0, 0.002, 0.005, 0.01], [0.002, 0.008, 0.032]))
     sigma = js_log(T, gdot, 0.5, 0.4, 2.0, 30.0, 0.75, 0.5, 1.5)
-    points = pd.DataFrame({"T": T, "gdot": gdot, "sigma": sigma + 1e-4 * rng.standard_normal(len(T)),
-                           "sigma_err": 1e-4})  # fmt: skip
+    points = pd.DataFrame(
+        {"T": T, "gdot": gdot, "sigma": sigma + 1e-4 * rng.standard_normal(len(T)), "sigma_err": 1e-4}
+    )
     fit_T0 = pd.Series({"sigma_c": 0.5, "beta": 1.5, "A": 2.0, "gdot_max": 0.1})
     js = [fit_js_log(points, 0.5, 0.75, 0.5, 1.5), fit_js_regularised(points, fit_T0, 0.75, 0.5)]
     table = pd.concat([cold, hot], ignore_index=True)

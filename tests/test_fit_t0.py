@@ -88,8 +88,9 @@ def test_effective_beta_refuses_a_range_with_too_few_points():
 
 def test_arrested_and_hot_points_never_enter():
     table = power_law_T0(np.random.default_rng(7), measured="gdot", rel_err=0.003)
-    extra = pd.DataFrame({"T": [0.0, 0.01], "gdot": [0.0, 5.0], "sigma": [0.4, 0.6], "observable": "gdot",
-                          "gdot_err": [0.0, 0.01]})  # fmt: skip
+    extra = pd.DataFrame(
+        {"T": [0.0, 0.01], "gdot": [0.0, 5.0], "sigma": [0.4, 0.6], "observable": "gdot", "gdot_err": [0.0, 0.01]}
+    )
     fit = fit_t0(pd.concat([table, extra], ignore_index=True), n_boot=20)
     assert fit["n_candidates"] == 10
 

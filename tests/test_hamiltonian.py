@@ -40,8 +40,15 @@ def test_compiled_step_equals_the_numpy_reference(potential, T):
 def single_well_system(L, T, dt, amplitude=1.0, seed=0):
     """Every site in one parabolic well f = -A e (an interval too wide to leave), sigma = 0."""
     system = hm.make_system(params(L=L, dt=dt, amplitude=amplitude), T, 0.0, seed=seed)
-    system.set_state({"L": L, "e": np.zeros(L * L), "el": np.full(L * L, -1e9), "er": np.full(L * L, 1e9),
-                      "k": np.zeros(L * L, np.int64)})  # fmt: skip
+    system.set_state(
+        {
+            "L": L,
+            "e": np.zeros(L * L),
+            "el": np.full(L * L, -1e9),
+            "er": np.full(L * L, 1e9),
+            "k": np.zeros(L * L, np.int64),
+        }
+    )
     return system
 
 

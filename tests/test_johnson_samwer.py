@@ -27,8 +27,12 @@ def test_interpolation_in_log_gdot_is_exact_on_a_log_linear_curve_and_carries_th
     assert np.allclose(points["sigma"], 0.3 + 0.05 * np.log([2e-3, 1e-2]))
     assert np.allclose(points["interp_err"], 0.0, atol=1e-12)
     rng = np.random.default_rng(1)
-    draws = [sigma_at_gdot(flow_table(0.0, gdot * np.exp(0.02 * rng.standard_normal(6)), sigma, "gdot",
-                                      0.02 * gdot), [2e-3])["sigma"].iloc[0] for _ in range(500)]  # fmt: skip
+    draws = [
+        sigma_at_gdot(
+            flow_table(0.0, gdot * np.exp(0.02 * rng.standard_normal(6)), sigma, "gdot", 0.02 * gdot), [2e-3]
+        )["sigma"].iloc[0]
+        for _ in range(500)
+    ]
     assert np.std(draws) == pytest.approx(points["stat_err"].iloc[0], rel=0.15)
 
 

@@ -89,9 +89,19 @@ def test_with_an_earlier_run_each_point_asks_for_three_times_its_predicted_wall_
     config = ycfg.validate(yaml.safe_load(config_file.read_text()))
     earlier = tmp_path / "earlier"
     for point in ycfg.scene_points(config, "pt_cuspy"):
-        row = {"scene": "pt_cuspy", "model": "pt", "T": point.T, "gdot": point.value, "sigma": 0.5,
-               "observable": "sigma", "wall_s": 100.0, "steps": 1, "t_sim": 1.0, "stop_reason": "t_max",
-               "target_rel_err": 0.02}  # fmt: skip
+        row = {
+            "scene": "pt_cuspy",
+            "model": "pt",
+            "T": point.T,
+            "gdot": point.value,
+            "sigma": 0.5,
+            "observable": "sigma",
+            "wall_s": 100.0,
+            "steps": 1,
+            "t_sim": 1.0,
+            "stop_reason": "t_max",
+            "target_rel_err": 0.02,
+        }
         path = earlier / "points" / f"{point.stem}.parquet"
         path.parent.mkdir(parents=True, exist_ok=True)
         pd.DataFrame([row]).to_parquet(path)

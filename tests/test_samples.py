@@ -54,12 +54,14 @@ def test_the_spread_is_the_samples_standard_deviation_over_its_own_samples_only(
     """By hand: sigma_c 0.50, 0.52, 0.57 have mean 0.53 and sample variance (9 + 1 + 16)e-4 / 2;
     beta 1.4, 1.5, 1.9 have mean 1.6 and (0.04 + 0.01 + 0.09) / 2. A study variant, a scene
     whose name starts alike, and a collapse fit are not samples."""
-    fits = pd.DataFrame({
-        "scene": ["ham", "ham__disorder_2", "ham__disorder_3", "ham__L_32", "ham2", "ham"],
-        "fit": ["T0", "T0", "T0", "T0", "T0", "collapse"],
-        "sigma_c": [0.50, 0.52, 0.57, 9.0, 9.0, 9.0],
-        "beta": [1.4, 1.5, 1.9, 9.0, 9.0, 9.0],
-    })  # fmt: skip
+    fits = pd.DataFrame(
+        {
+            "scene": ["ham", "ham__disorder_2", "ham__disorder_3", "ham__L_32", "ham2", "ham"],
+            "fit": ["T0", "T0", "T0", "T0", "T0", "collapse"],
+            "sigma_c": [0.50, 0.52, 0.57, 9.0, 9.0, 9.0],
+            "beta": [1.4, 1.5, 1.9, 9.0, 9.0, 9.0],
+        }
+    )
     got = spread(fits, "ham")
     assert got["disorder_samples"] == 3
     assert got["sigma_c_spread"] == pytest.approx(np.sqrt(13e-4)) and got["sigma_c_sample_mean"] == pytest.approx(0.53)

@@ -92,8 +92,10 @@ def test_event_sampler_bounds_the_site_nearest_its_threshold(alpha):
     marks = np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(4)
     scratch = stretch.stretch_scratch(1)
-    kinds = [stretch._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks, *scratch)[:2]
-             for _ in range(n)]  # fmt: skip
+    kinds = [
+        stretch._quiet_stretch(s, sy, 0, v, rng, T, alpha, dt, x_cut, 0.0, True, 100, marks, *scratch)[:2]
+        for _ in range(n)
+    ]
     assert {k for k, kind in kinds if kind == stretch.ATHERMAL} == {3}
     p1, p2 = (-math.expm1(-dt * math.exp(-((sy[0] - k * v) ** alpha) / T)) for k in (1, 2))
     expected = 1.0 - (1.0 - p1) * (1.0 - p2)
@@ -110,8 +112,9 @@ def test_event_sampler_ends_at_once_at_a_site_above_threshold(v):
     rng = np.random.default_rng(0)
     before = rng.bit_generator.state
     for cap in (10, 10**6):  # within the look-ahead and beyond it
-        k, kind, _ = stretch._quiet_stretch(s, sy, 0, v, rng, 0.01, 2.0, 0.1, 0.45, 1e-9, True, cap, marks,
-                                            *stretch.stretch_scratch(3))  # fmt: skip
+        k, kind, _ = stretch._quiet_stretch(
+            s, sy, 0, v, rng, 0.01, 2.0, 0.1, 0.45, 1e-9, True, cap, marks, *stretch.stretch_scratch(3)
+        )
         assert (k, kind) == (1, stretch.ATHERMAL) and not marks.any()
     assert rng.bit_generator.state == before
 
@@ -123,8 +126,9 @@ def test_event_sampler_at_the_lowest_temperature_waits_without_drawing():
     s, sy, marks = np.zeros(1), np.array([0.3]), np.zeros(1, dtype=np.bool_)
     rng = np.random.default_rng(0)
     before = rng.bit_generator.state
-    k, kind, _ = stretch._quiet_stretch(s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks,
-                                        *stretch.stretch_scratch(1))  # fmt: skip
+    k, kind, _ = stretch._quiet_stretch(
+        s, sy, 0, 0.0, rng, 1e-8, 2.0, 0.05, 1.0, 0.0, True, 10**12, marks, *stretch.stretch_scratch(1)
+    )
     assert (k, kind) == (10**12, stretch.QUIET) and not marks.any()
     assert rng.bit_generator.state == before
 
@@ -519,11 +523,14 @@ def test_epm_non_finite_state_stops_the_run(integrator, T):
 def test_no_float32_in_the_kernels():
     """Stable: no single (or half) precision anywhere in the models, the noise, the disorder,
     the propagator or the fast sine (a grep of their sources)."""
-    files = [*sorted((SRC / "models").glob("*.py")), *(SRC / f for f in ("noise.py", "disorder.py", "eshelby.py",
-                                                                         "trig.py"))]  # fmt: skip
+    files = [
+        *sorted((SRC / "models").glob("*.py")),
+        *(SRC / f for f in ("noise.py", "disorder.py", "eshelby.py", "trig.py")),
+    ]
     pattern = re.compile(r"float32|float16|complex64|np\.single|np\.half|['\"]f[24]['\"]|['\"]c8['\"]")
-    hits = [f"{f.name}:{i}" for f in files for i, line in enumerate(f.read_text().splitlines(), 1)
-            if pattern.search(line)]  # fmt: skip
+    hits = [
+        f"{f.name}:{i}" for f in files for i, line in enumerate(f.read_text().splitlines(), 1) if pattern.search(line)
+    ]
     assert not hits
 
 

@@ -83,8 +83,11 @@ def test_sigma_c_error_is_the_distance_from_a_known_quasi_static_limit():
     rows = []
     for k0, knob in ((0.5, "default"), (0.2, "k0")):
         curve = quasi_static_curve(k0)
-        rows.append(study.variant_row({"base": "s", "knob": knob, "value": k0}, curve, fit_t0(curve), {},
-                                      {"psi": 0.75, "inv_alpha": 0.5}))  # fmt: skip
+        rows.append(
+            study.variant_row(
+                {"base": "s", "knob": knob, "value": k0}, curve, fit_t0(curve), {}, {"psi": 0.75, "inv_alpha": 0.5}
+            )
+        )
     table = study.table(pd.DataFrame(rows), {"s": exact[0.5]}).set_index("knob")
     assert table.loc["default", "sigma_c_error"] < 3e-3
     expected = abs(exact[0.2] - exact[0.5]) / exact[0.5]
@@ -100,9 +103,20 @@ def test_the_study_estimate_borrows_its_scenes_records_for_new_points_only():
 
     config = with_study({"pt_cuspy": {"knobs": {"rel_err": [0.006], "gdot_min": [1e-3]}}})
     rates = ycfg.grid_values(config["scenes"]["pt_cuspy"]["gdot"])
-    recs = pd.DataFrame({"scene": "pt_cuspy", "model": "pt", "T": 0.0, "gdot": rates, "wall_s": 8.0,
-                         "t_sim": 1e4, "stop_reason": "rel_err", "target_rel_err": 0.003, "observable": "sigma",
-                         "L": np.nan})  # fmt: skip
+    recs = pd.DataFrame(
+        {
+            "scene": "pt_cuspy",
+            "model": "pt",
+            "T": 0.0,
+            "gdot": rates,
+            "wall_s": 8.0,
+            "t_sim": 1e4,
+            "stop_reason": "rel_err",
+            "target_rel_err": 0.003,
+            "observable": "sigma",
+            "L": np.nan,
+        }
+    )
     scenes, borrowed = study.estimate_inputs(config, recs.assign(drive=recs["gdot"]))
     assert list(scenes["scenes"]) == ["pt_cuspy__rel_err_0p006"]
     pred = predict(scenes, borrowed)

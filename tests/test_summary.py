@@ -11,22 +11,64 @@ from yielding.analysis.verdict import CRITERIA
 from yielding.io import write_parquet
 
 THEORY = {
-    "near": {"psi": 0.75, "inv_alpha": 0.5, "paper": {"sigma_c": 0.7142, "beta": 1.5,
-                                                      "master_curve": {"C": 0.61, "kappa": 0.5}}},
+    "near": {
+        "psi": 0.75,
+        "inv_alpha": 0.5,
+        "paper": {"sigma_c": 0.7142, "beta": 1.5, "master_curve": {"C": 0.61, "kappa": 0.5}},
+    },
     "bare": {"psi": 4 / 3, "inv_alpha": 2 / 3},
-}  # fmt: skip
+}
 FITS = pd.DataFrame(
     [
-        fit_row(T0Fit, scene="near", fit="T0", shape="power_law", sigma_c=0.54, sigma_c_boot_err=0.001, beta=1.45,
-                beta_boot_err=0.05, chi2_dof=1.2, n_points=6),
-        fit_row(CollapseFit, scene="near", fit="collapse", psi=0.70, psi_err=0.01, inv_alpha=0.49, inv_alpha_err=0.02,
-                beta=0.70 / 0.49, beta_err=0.1, sigma_c=0.545, sigma_c_err=0.002, psi_inv_alpha_corr=0.0, S_min=1.3,
-                theory_S=40.0, at_bound=False, psi_window_sys=0.05, inv_alpha_window_sys=0.0,
-                psi_inv_alpha_window_corr=0.0),
-        fit_row(MasterCurveFit, scene="near", fit="master_curve", C=0.7, C_err=0.1, C_prime=2.5, C_prime_err=0.5,
-                kappa=0.45, kappa_err=0.05, chi2=20.0, dof=10, n_points=13, at_bound=False),
+        fit_row(
+            T0Fit,
+            scene="near",
+            fit="T0",
+            shape="power_law",
+            sigma_c=0.54,
+            sigma_c_boot_err=0.001,
+            beta=1.45,
+            beta_boot_err=0.05,
+            chi2_dof=1.2,
+            n_points=6,
+        ),
+        fit_row(
+            CollapseFit,
+            scene="near",
+            fit="collapse",
+            psi=0.70,
+            psi_err=0.01,
+            inv_alpha=0.49,
+            inv_alpha_err=0.02,
+            beta=0.70 / 0.49,
+            beta_err=0.1,
+            sigma_c=0.545,
+            sigma_c_err=0.002,
+            psi_inv_alpha_corr=0.0,
+            S_min=1.3,
+            theory_S=40.0,
+            at_bound=False,
+            psi_window_sys=0.05,
+            inv_alpha_window_sys=0.0,
+            psi_inv_alpha_window_corr=0.0,
+        ),
+        fit_row(
+            MasterCurveFit,
+            scene="near",
+            fit="master_curve",
+            C=0.7,
+            C_err=0.1,
+            C_prime=2.5,
+            C_prime_err=0.5,
+            kappa=0.45,
+            kappa_err=0.05,
+            chi2=20.0,
+            dof=10,
+            n_points=13,
+            at_bound=False,
+        ),
     ]
-)  # fmt: skip
+)
 
 
 def test_pulls_and_verdicts():

@@ -86,8 +86,14 @@ def test_one_figure_target_runs_only_its_scene(snakemake_exe, tmp_path):
 
 def test_chained_points_start_from_their_predecessors_state(snakemake_exe, tmp_path):
     """Hamiltonian scenes run the paper's protocol: at each T, from the largest stress down."""
-    proc = snakemake(snakemake_exe, "-n", "results/figures/fig01_512parab.pdf", "--configfile",
-                     str(ROOT / "config" / "ci.yaml"), cwd=tmp_path)  # fmt: skip
+    proc = snakemake(
+        snakemake_exe,
+        "-n",
+        "results/figures/fig01_512parab.pdf",
+        "--configfile",
+        str(ROOT / "config" / "ci.yaml"),
+        cwd=tmp_path,
+    )
     assert proc.returncode == 0, proc.stderr
     jobs = {}
     for block in proc.stdout.split("rule simulate:")[1:]:
@@ -155,10 +161,33 @@ def test_point_results_carry_their_provenance(ci_run):
     point = pd.read_parquet(ci_run / "points" / "pt_cuspy" / "T=0.01" / "gdot=0.1.parquet")
     assert len(point) == 1
     required = {
-        "sigma", "sigma_err", "n_eff", "t_transient", "t_sim", "steps", "wall_s", "cpu_s", "seed", "rng_keys",
-        "yielding_version", "yielding_source", "stop_reason", "tau_int", "T", "gdot", "potential", "k0", "a", "b",
-        "H", "eps", "dt", "target_rel_err", "t_max", "scene",
-    }  # fmt: skip
+        "sigma",
+        "sigma_err",
+        "n_eff",
+        "t_transient",
+        "t_sim",
+        "steps",
+        "wall_s",
+        "cpu_s",
+        "seed",
+        "rng_keys",
+        "yielding_version",
+        "yielding_source",
+        "stop_reason",
+        "tau_int",
+        "T",
+        "gdot",
+        "potential",
+        "k0",
+        "a",
+        "b",
+        "H",
+        "eps",
+        "dt",
+        "target_rel_err",
+        "t_max",
+        "scene",
+    }
     assert required <= set(point.columns)
     row = point.iloc[0]
     assert row["stop_reason"] in ("rel_err", "abs_err", "t_max")
@@ -227,9 +256,11 @@ def test_ci_run_summarises_every_theory_scene_and_the_analysis_fits(ci_run):
     assert collapse["psi_err"] > 0 and collapse["theory_psi"] == 0.75
     fits = summary[summary["table"] == "constants"]
     assert set(zip(fits["scene"], fits["fit"], strict=True)) == {
-        ("ham_smooth", "js_log"), ("ham_smooth", "js_regularised"), ("pt_smooth", "master_curve"),
+        ("ham_smooth", "js_log"),
+        ("ham_smooth", "js_regularised"),
+        ("pt_smooth", "master_curve"),
         ("ham_smooth", "master_curve"),
-    }  # fmt: skip
+    }
     text = (ci_run / "summary.md").read_text()
     assert all(f"| {scene}" in text for scene in theory_scenes) and "Johnson-Samwer, regularised" in text
     landscape = pd.read_parquet(ci_run / "fits" / "pt_cuspy" / "collapse_landscape.parquet")
@@ -275,8 +306,9 @@ def test_ci_instantaneous_epm_has_the_papers_sigma_c(ci_run):
 @pytest.mark.workflow
 def test_report_gathers_every_figure_with_its_caption(snakemake_exe, ci_run):
     work = ci_run.parent
-    proc = snakemake(snakemake_exe, "--configfile", str(ROOT / "config" / "ci.yaml"), "--report", "report.html",
-                     cwd=work)  # fmt: skip
+    proc = snakemake(
+        snakemake_exe, "--configfile", str(ROOT / "config" / "ci.yaml"), "--report", "report.html", cwd=work
+    )
     assert proc.returncode == 0, proc.stderr[-3000:]
     html = (work / "report.html").read_text()
     for fig in CI_FIGURES:
@@ -293,8 +325,9 @@ def test_ci_accuracy_study_runs_its_variants_only(snakemake_exe, ci_run):
     there) and tabulates them: the lowest-rate variant's points are the scene's, so its cost is
     theirs and less than the scene's; the looser target's sigma_c error is the larger."""
     before = {p: p.stat().st_mtime_ns for p in (ci_run / "points" / "pt_cuspy").rglob("*.parquet")}
-    proc = snakemake(snakemake_exe, "accuracy", "--configfile", str(ROOT / "config" / "ci.yaml"), "--cores", "2",
-                     cwd=ci_run.parent)  # fmt: skip
+    proc = snakemake(
+        snakemake_exe, "accuracy", "--configfile", str(ROOT / "config" / "ci.yaml"), "--cores", "2", cwd=ci_run.parent
+    )
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert before == {p: p.stat().st_mtime_ns for p in (ci_run / "points" / "pt_cuspy").rglob("*.parquet")}
     table = pd.read_parquet(ci_run / "study" / "accuracy.parquet").set_index("knob")

@@ -40,9 +40,17 @@ def scatter_ratio(means, errors, level: float = 0.95) -> dict:
     low, high = ratio * np.sqrt((R - 1) / q)
     w = e**-2.0
     chi2 = float(np.sum(w * (m - np.sum(w * m) / w.sum()) ** 2))
-    return {"replicas": R, "ratio": ratio, "ratio_low": float(low), "ratio_high": float(high), "level": level,
-            "chi2_dof": chi2 / (R - 1), "mean": float(m.mean()), "scatter": float(np.std(m, ddof=1)),
-            "median_err": float(np.median(e))}  # fmt: skip
+    return {
+        "replicas": R,
+        "ratio": ratio,
+        "ratio_low": float(low),
+        "ratio_high": float(high),
+        "level": level,
+        "chi2_dof": chi2 / (R - 1),
+        "mean": float(m.mean()),
+        "scatter": float(np.std(m, ddof=1)),
+        "median_err": float(np.median(e)),
+    }
 
 
 def difference_pulls(x, y, err, order: int) -> np.ndarray:
@@ -97,6 +105,12 @@ def calibrate(model: str, params: dict, T: float, drive: float, seeds, accuracy,
     runs = replicas(model, params, T, drive, seeds, accuracy, jobs)
     obs = MODELS[model].OBSERVABLE
     summary = scatter_ratio(runs[obs], runs[f"{obs}_err"])
-    summary |= {"model": model, "T": T, MODELS[model].DRIVE: drive, "median_n_eff": float(runs["n_eff"].median()),
-                "median_t_sim": float(runs["t_sim"].median()), "cpu_s": float(runs["cpu_s"].sum())}  # fmt: skip
+    summary |= {
+        "model": model,
+        "T": T,
+        MODELS[model].DRIVE: drive,
+        "median_n_eff": float(runs["n_eff"].median()),
+        "median_t_sim": float(runs["t_sim"].median()),
+        "cpu_s": float(runs["cpu_s"].sum()),
+    }
     return summary, runs

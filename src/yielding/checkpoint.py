@@ -55,8 +55,9 @@ def restore_system(system, state: dict) -> None:
         current, value = getattr(system, key), state[key]
         if isinstance(current, np.ndarray):
             if current.shape != value.shape or current.dtype != value.dtype:
-                raise ValueError(f"checkpoint: {name}.{key} is {current.dtype}{current.shape}, "
-                                 f"the file's {value.dtype}{value.shape}")  # fmt: skip
+                raise ValueError(
+                    f"checkpoint: {name}.{key} is {current.dtype}{current.shape}, the file's {value.dtype}{value.shape}"
+                )
             current[...] = value
         else:
             setattr(system, key, type(current)(value.item() if isinstance(value, np.ndarray) else value))

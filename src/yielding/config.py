@@ -50,10 +50,25 @@ def _leaf(error: jsonschema.ValidationError) -> jsonschema.ValidationError:
     return error
 
 
-TYPE_WORDS = {"number": "a number", "integer": "an integer", "string": "a string", "object": "a mapping",
-              "array": "a list", "boolean": "true or false"}  # fmt: skip
-RANGE_VALIDATORS = {"minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "type", "minItems", "maxItems",
-                    "const", "multipleOf"}  # fmt: skip
+TYPE_WORDS = {
+    "number": "a number",
+    "integer": "an integer",
+    "string": "a string",
+    "object": "a mapping",
+    "array": "a list",
+    "boolean": "true or false",
+}
+RANGE_VALIDATORS = {
+    "minimum",
+    "maximum",
+    "exclusiveMinimum",
+    "exclusiveMaximum",
+    "type",
+    "minItems",
+    "maxItems",
+    "const",
+    "multipleOf",
+}
 
 
 def allowed(schema) -> str:

@@ -35,8 +35,22 @@ from .models import MODELS
 from .scenes import model_defaults, scene_points
 from .sources import cache_home
 
-RECORD_COLUMNS = ("scene", "model", "T", "gdot", "sigma", "observable", "wall_s", "steps", "t_sim", "stop_reason",
-                  "target_rel_err", "host", "dt", "threads")  # fmt: skip
+RECORD_COLUMNS = (
+    "scene",
+    "model",
+    "T",
+    "gdot",
+    "sigma",
+    "observable",
+    "wall_s",
+    "steps",
+    "t_sim",
+    "stop_reason",
+    "target_rel_err",
+    "host",
+    "dt",
+    "threads",
+)
 
 # The parallel fraction p of a lattice step with FFTW threads, by model and L: Amdahl's
 # S(n) = 1 / (1 - p + p / n) through the 2-thread speed-up S2 of the step measured by
@@ -169,8 +183,18 @@ def predict(config: dict, records: pd.DataFrame, speed: float | dict = 1.0) -> p
                 seconds, basis = math.exp(log_wall) * factor, "record"
                 if t_sim > t_max:
                     seconds, t_sim, basis = seconds * t_max / t_sim, t_max, "t_max"
-            out.append({"scene": scene, "model": spec["model"], "T": p.T, "value": p.value, "seconds": seconds,
-                        "t_sim": t_sim, "basis": basis, "threads": threads})  # fmt: skip
+            out.append(
+                {
+                    "scene": scene,
+                    "model": spec["model"],
+                    "T": p.T,
+                    "value": p.value,
+                    "seconds": seconds,
+                    "t_sim": t_sim,
+                    "basis": basis,
+                    "threads": threads,
+                }
+            )
     return pd.DataFrame(out)
 
 
@@ -264,5 +288,7 @@ def calibration_path(host: str) -> Path:
 def speeds(config: dict, here: dict | None, there: dict | None) -> dict[str, float]:
     """Each scene's seconds here per second there: the ratio of its kernel's calibrations, 1
     where either machine's is missing."""
-    return {scene: (here[kernel_of(spec)] / there[kernel_of(spec)]) if here and there else 1.0
-            for scene, spec in config["scenes"].items()}  # fmt: skip
+    return {
+        scene: (here[kernel_of(spec)] / there[kernel_of(spec)]) if here and there else 1.0
+        for scene, spec in config["scenes"].items()
+    }

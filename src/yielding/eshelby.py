@@ -83,8 +83,10 @@ def fftw_library_path(pyfftw_dir: str, prefix: str, name: str = "fftw3") -> str 
     ``PYFFTW_DIR/../pyfftw.libs/libNAME-*.so*`` (the first by name); else
     ``PREFIX/lib/libNAME.so*`` (a conda environment's); else the system's,
     ``ctypes.util.find_library(NAME)``; None if none is found."""
-    patterns = (os.path.join(pyfftw_dir, os.pardir, "pyfftw.libs", f"lib{name}-*.so*"),
-                os.path.join(prefix, "lib", f"lib{name}.so*"))  # fmt: skip
+    patterns = (
+        os.path.join(pyfftw_dir, os.pardir, "pyfftw.libs", f"lib{name}-*.so*"),
+        os.path.join(prefix, "lib", f"lib{name}.so*"),
+    )
     found = [path for pattern in patterns for path in sorted(glob.glob(pattern))]
     return os.path.normpath(found[0]) if found else ctypes.util.find_library(name)
 
@@ -193,8 +195,9 @@ class EshelbyFFT:
         missing += f" (`yielding fftw-wisdom {L} --threads {threads} --out FILE`)"
         try:
             self._forward = pyfftw.FFTW(self.source, self._spectrum, axes=(0, 1), flags=flags, threads=threads)
-            self._inverse = pyfftw.FFTW(self._spectrum, self.field, axes=(0, 1), direction="FFTW_BACKWARD",
-                                        flags=flags, threads=threads)  # fmt: skip
+            self._inverse = pyfftw.FFTW(
+                self._spectrum, self.field, axes=(0, 1), direction="FFTW_BACKWARD", flags=flags, threads=threads
+            )
         except RuntimeError as e:
             raise ValueError(missing) from e
         fftw = _fftw()

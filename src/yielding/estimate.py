@@ -22,8 +22,11 @@ def speed(config: dict, hosts: list[str], given: float | None):
     calibrations = {h: calibration_path(h) for h in (here, hosts[0])}
     found = {h: json.loads(f.read_text())["seconds"] for h, f in calibrations.items() if f.exists()}
     missing = [str(f) for h, f in calibrations.items() if h not in found]
-    how = (f"speeds from {', '.join(str(f) for f in calibrations.values())}" if not missing
-           else f"speed 1: no calibration {', '.join(missing)} (`yielding calibrate-kernels` there)")  # fmt: skip
+    how = (
+        f"speeds from {', '.join(str(f) for f in calibrations.values())}"
+        if not missing
+        else f"speed 1: no calibration {', '.join(missing)} (`yielding calibrate-kernels` there)"
+    )
     if len(hosts) > 1:
         how += f"; the records come from {len(hosts)} hosts, all taken at {hosts[0]}'s speed"
     return speeds(config, found.get(here), found.get(hosts[0])), how
@@ -39,8 +42,11 @@ def report(config: dict, results, cores: int, given_speed: float | None = None, 
     pred["job_s"] = pred["seconds"] + overhead * (pred["scene"].map(factor) if isinstance(factor, dict) else factor)
     pred["core_s"] = pred["job_s"] * pred["threads"]  # a job of a scene's `threads` holds that many cores
     table = pred.groupby("scene", sort=False).agg(
-        points=("job_s", "size"), from_records=("basis", lambda b: int((b != "bound").sum())),
-        core_hours=("core_s", lambda s: s.sum() / 3600), longest_s=("job_s", "max"))  # fmt: skip
+        points=("job_s", "size"),
+        from_records=("basis", lambda b: int((b != "bound").sum())),
+        core_hours=("core_s", lambda s: s.sum() / 3600),
+        longest_s=("job_s", "max"),
+    )
     lines = []
     if bound := int((pred["basis"] == "bound").sum()):  # said first: these are not measurements
         which = "no records: upper bounds" if bound == len(pred) else f"{bound} of {len(pred)} points upper bounds"

@@ -90,8 +90,11 @@ def _scene_fit_inputs(*extra: str):
 
     def inputs(results, fig, spec, scenes):
         names = (*KINDS[spec["kind"]].fits, *extra)
-        return [path for s in spec["scenes"]
-                for path in [layout.flowcurve(results, s), *(layout.fit(results, s, n) for n in names)]]  # fmt: skip
+        return [
+            path
+            for s in spec["scenes"]
+            for path in [layout.flowcurve(results, s), *(layout.fit(results, s, n) for n in names)]
+        ]
 
     return inputs
 
@@ -147,18 +150,43 @@ def _draw_master_curve(name, spec, inputs, pdf):
 KINDS = {
     kind.name: kind
     for kind in (
-        FigureKind("flow_collapse", _draw_flow_collapse, _flow_collapse_inputs, _check_flow_collapse,
-                   reports=(FlowCollapseFit, T0Fit)),
+        FigureKind(
+            "flow_collapse",
+            _draw_flow_collapse,
+            _flow_collapse_inputs,
+            _check_flow_collapse,
+            reports=(FlowCollapseFit, T0Fit),
+        ),
         FigureKind("trajectory", _draw_trajectory, _trajectory_inputs, _check_trajectory),
-        FigureKind("collapse_quality", _draw_collapse_quality, _scene_fit_inputs("collapse_landscape"),
-                   _check_collapse_quality, fits=("collapse",), one_per_scene=True, judged=False,
-                   reports=(CollapseFit,)),
-        FigureKind("js_form", _draw_js_form, _scene_fit_inputs(), _check_scaled, fits=("T0", "johnson_samwer"),
-                   one_per_scene=True, reports=(T0Fit,)),
-        FigureKind("master_curve", _draw_master_curve, _scene_fit_inputs(), _check_scaled,
-                   fits=("T0", "master_curve"), reports=(T0Fit,)),
+        FigureKind(
+            "collapse_quality",
+            _draw_collapse_quality,
+            _scene_fit_inputs("collapse_landscape"),
+            _check_collapse_quality,
+            fits=("collapse",),
+            one_per_scene=True,
+            judged=False,
+            reports=(CollapseFit,),
+        ),
+        FigureKind(
+            "js_form",
+            _draw_js_form,
+            _scene_fit_inputs(),
+            _check_scaled,
+            fits=("T0", "johnson_samwer"),
+            one_per_scene=True,
+            reports=(T0Fit,),
+        ),
+        FigureKind(
+            "master_curve",
+            _draw_master_curve,
+            _scene_fit_inputs(),
+            _check_scaled,
+            fits=("T0", "master_curve"),
+            reports=(T0Fit,),
+        ),
     )
-}  # fmt: skip
+}
 
 
 def check_figures(config: dict) -> None:

@@ -16,9 +16,12 @@ from .errors import Refused
 from .figure_kinds import KINDS
 
 IMAGES = "results_figures"  # the gallery's images, in a folder beside the page
-GROUPS = [("accuracy", "Accuracy (every model, key `accuracy`)"), ("pt_params", "Prandtl-Tomlinson (`model: pt`)"),
-          ("hamiltonian_params", "Hamiltonian (`model: hamiltonian`)"),
-          ("epm_params", "Elasto-plastic (`model: epm`)")]  # fmt: skip
+GROUPS = [
+    ("accuracy", "Accuracy (every model, key `accuracy`)"),
+    ("pt_params", "Prandtl-Tomlinson (`model: pt`)"),
+    ("hamiltonian_params", "Hamiltonian (`model: hamiltonian`)"),
+    ("epm_params", "Elasto-plastic (`model: epm`)"),
+]
 
 
 def _text(sub: dict, defs: dict | None = None) -> str:
@@ -45,18 +48,35 @@ def config_reference() -> str:
     schema = load_schema()
     defs = schema["$defs"]
     scene = defs["scene"]["properties"]
-    out = ["# Config reference", "",
-           "Made from `src/yielding/config.schema.yaml` by `yielding config-reference` (a test keeps this file",
-           "current). A config is checked against the schema before any job, defaults filled in; "
-           "`yielding check-config FILE` does the same by hand.", "",
-           "## Top level", "", *_table(schema["properties"], schema["required"], defs), "",
-           "## A scene (`scenes.NAME`)", "", _text(defs["scene"]), "",
-           *_table(scene, defs["scene"].get("required", ()), defs), ""]  # fmt: skip
+    out = [
+        "# Config reference",
+        "",
+        "Made from `src/yielding/config.schema.yaml` by `yielding config-reference` (a test keeps this file",
+        "current). A config is checked against the schema before any job, defaults filled in; "
+        "`yielding check-config FILE` does the same by hand.",
+        "",
+        "## Top level",
+        "",
+        *_table(schema["properties"], schema["required"], defs),
+        "",
+        "## A scene (`scenes.NAME`)",
+        "",
+        _text(defs["scene"]),
+        "",
+        *_table(scene, defs["scene"].get("required", ()), defs),
+        "",
+    ]
     for group, title in GROUPS:
         out += [f"## {title}", "", _text(defs[group]), "", *_table(defs[group]["properties"]), ""]
     figure = defs["figure"]
-    out += ["## Figures (`figures.figNN_LABEL`)", "", *_table(figure["properties"], figure.get("required", ()), defs),
-            "", "The keys of each kind:", ""]  # fmt: skip
+    out += [
+        "## Figures (`figures.figNN_LABEL`)",
+        "",
+        *_table(figure["properties"], figure.get("required", ()), defs),
+        "",
+        "The keys of each kind:",
+        "",
+    ]
     for case in defs["figure"]["allOf"]:
         kind = case["if"]["properties"]["kind"]["const"]
         props = {k: v for k, v in case["then"]["properties"].items() if v}
@@ -158,8 +178,19 @@ def results_page(results: Path, images: str = IMAGES) -> str:
     fits = sorted(glob(layout.fit(results, "*", "T0")))
     if fits:
         t0 = pd.concat([pd.read_parquet(p) for p in fits], ignore_index=True)
-        cols = ["scene", "shape", "sigma_c", "sigma_c_err", "beta", "beta_boot_err", "chi2_dof", "n_points",
-                "gdot_min", "gdot_max", "range_rule"]  # fmt: skip
+        cols = [
+            "scene",
+            "shape",
+            "sigma_c",
+            "sigma_c_err",
+            "beta",
+            "beta_boot_err",
+            "chi2_dof",
+            "n_points",
+            "gdot_min",
+            "gdot_max",
+            "range_rule",
+        ]
         out += ["## T = 0 fits", "", t0[[c for c in cols if c in t0]].to_markdown(index=False, floatfmt=".4g"), ""]
     summary = summary_markdown({k: v for k, v in tables.items() if k != "figures"})
     out += ["#" + line if line.startswith("#") else line for line in summary.splitlines()] + [""]
@@ -168,14 +199,23 @@ def results_page(results: Path, images: str = IMAGES) -> str:
         rows = pd.concat([pd.read_parquet(p, columns=["model", "scene", "wall_s"]) for p in points])
         cost = rows.groupby("model")["wall_s"].agg(points="size", wall_s="sum").reset_index()
         cost["share"] = cost["wall_s"] / cost["wall_s"].sum()
-        out += ["## Where the simulation time went", "", "The points' own wall time (`wall_s`), by model:", "",
-                cost.to_markdown(index=False, floatfmt=".3g"), ""]  # fmt: skip
+        out += [
+            "## Where the simulation time went",
+            "",
+            "The points' own wall time (`wall_s`), by model:",
+            "",
+            cost.to_markdown(index=False, floatfmt=".3g"),
+            "",
+        ]
         jobs = sorted(glob(layout.benchmark(results, "simulate", "**/*"), recursive=True))
         if jobs:
             job_s = sum(float(pd.read_csv(p, sep="\t")["s"].iloc[0]) for p in jobs)
-            out += [f"The simulate jobs ran {job_s:.0f} s in all (Snakemake's `benchmark` files); "
-                    f"{cost['wall_s'].sum() / job_s:.0%} of that was simulation, the rest process start, "
-                    "imports, compiled-code loads and FFT plans.", ""]  # fmt: skip
+            out += [
+                f"The simulate jobs ran {job_s:.0f} s in all (Snakemake's `benchmark` files); "
+                f"{cost['wall_s'].sum() / job_s:.0%} of that was simulation, the rest process start, "
+                "imports, compiled-code loads and FFT plans.",
+                "",
+            ]
     out += _study_section(Path(layout.study(results, "accuracy.parquet")))
     return "\n".join(out)
 
@@ -187,15 +227,35 @@ def _study_section(path: Path) -> list[str]:
     if not path.exists():
         return []
     study = pd.read_parquet(path)
-    cols = ["base", "knob", "value", "seconds", "sigma_c", "sigma_c_err", "sigma_c_error", "beta", "beta_err",
-            "beta_error", "theory_S", "pareto_beta_error", "paper_seconds"]  # fmt: skip
-    return ["## The accuracy study", "",
-            f"`snakemake --cores 2 accuracy`, as recorded in `{path}` (figures beside it). What a beta within "
-            "10, 3 and 1 % of the theory's cost (core-seconds of the points), and the knob that moves beta most:",
-            "", cheapest(study).to_markdown(index=False, floatfmt=".3g"), "",
-            "Every variant (one knob at a time; `sigma_c_error` against the variant with the smallest stated "
-            "error, `beta_error` against the theory):", "",
-            study[cols].to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
+    cols = [
+        "base",
+        "knob",
+        "value",
+        "seconds",
+        "sigma_c",
+        "sigma_c_err",
+        "sigma_c_error",
+        "beta",
+        "beta_err",
+        "beta_error",
+        "theory_S",
+        "pareto_beta_error",
+        "paper_seconds",
+    ]
+    return [
+        "## The accuracy study",
+        "",
+        f"`snakemake --cores 2 accuracy`, as recorded in `{path}` (figures beside it). What a beta within "
+        "10, 3 and 1 % of the theory's cost (core-seconds of the points), and the knob that moves beta most:",
+        "",
+        cheapest(study).to_markdown(index=False, floatfmt=".3g"),
+        "",
+        "Every variant (one knob at a time; `sigma_c_error` against the variant with the smallest stated "
+        "error, `beta_error` against the theory):",
+        "",
+        study[cols].to_markdown(index=False, floatfmt=".4g"),
+        "",
+    ]
 
 
 def measured(kind: str, inputs: list[str]) -> str:

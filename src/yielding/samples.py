@@ -21,8 +21,12 @@ def estimate_inputs(config: dict, records: pd.DataFrame) -> tuple[dict, pd.DataF
     """For ``yielding estimate``: the config with its disorder samples, and the records, where a
     sample without records of its own borrows its scene's (the same points at another disorder
     seed)."""
-    borrowed = [records[records["scene"] == base].assign(scene=name) for base, scene in config["scenes"].items()
-                for name in samples_of(base, scene) if not (records["scene"] == name).any()]  # fmt: skip
+    borrowed = [
+        records[records["scene"] == base].assign(scene=name)
+        for base, scene in config["scenes"].items()
+        for name in samples_of(base, scene)
+        if not (records["scene"] == name).any()
+    ]
     return with_samples(config), pd.concat([records, *borrowed])
 
 

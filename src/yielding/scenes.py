@@ -130,9 +130,11 @@ def _check_studied(config: dict, base: str) -> None:
     (beta's error, S) and a collapse_quality figure (the collapse fit's settings)."""
     scene = config["scenes"][base]
     shown = any(f["kind"] == "collapse_quality" and base in f["scenes"] for f in config["figures"].values())
-    for lacks, missing in ((0 not in scene["temperatures"], "T = 0 among its temperatures"),
-                           ("theory" not in scene, "a theory entry"),
-                           (not shown, "a collapse_quality figure that shows it")):  # fmt: skip
+    for lacks, missing in (
+        (0 not in scene["temperatures"], "T = 0 among its temperatures"),
+        ("theory" not in scene, "a theory entry"),
+        (not shown, "a collapse_quality figure that shows it"),
+    ):
         if lacks:
             raise ConfigError(f"config key study.{base}: a studied scene needs {missing}")
 

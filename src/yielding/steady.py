@@ -305,9 +305,17 @@ def run_to_steady_state(
 def _progress(system, est: Estimate, acc: Accuracy, tail: str) -> None:
     log.info(
         "t=%.4g steps=%d mean=%.6g rel_err=%.3g (target %.3g) n_eff=%.1f (min %d) transient=%d/%d blocks%s",
-        system.time, system.steps, est.mean, est.rel_err, acc.rel_err, est.n_eff, acc.min_eff, est.truncated, est.n,
+        system.time,
+        system.steps,
+        est.mean,
+        est.rel_err,
+        acc.rel_err,
+        est.n_eff,
+        acc.min_eff,
+        est.truncated,
+        est.n,
         tail,
-    )  # fmt: skip
+    )
 
 
 def _result(system, est: Estimate, reason: str, t_transient: float, block_time: float) -> SteadyState:

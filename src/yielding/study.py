@@ -79,8 +79,11 @@ def estimate_inputs(config: dict, records: pd.DataFrame) -> tuple[dict, pd.DataF
     (brought to the variant by the estimate's scaling laws)."""
     found = variants(config)
     own = {name: v for name, v in found.items() if point_scene(found, name) == name}
-    borrowed = [records[records["scene"] == v["base"]].assign(scene=name) for name, v in own.items()
-                if not (records["scene"] == name).any()]  # fmt: skip
+    borrowed = [
+        records[records["scene"] == v["base"]].assign(scene=name)
+        for name, v in own.items()
+        if not (records["scene"] == name).any()
+    ]
     return config | {"scenes": {n: v["scene"] for n, v in own.items()}}, pd.concat([records, *borrowed])
 
 
@@ -142,8 +145,14 @@ def from_fits(spec: dict, paper: dict | None) -> pd.DataFrame:
 
 def markdown(study: pd.DataFrame) -> str:
     """The study's page: the cheapest variant per error level (:func:`cheapest`), then every one."""
-    text = ["# The accuracy study", "", cheapest(study).to_markdown(index=False, floatfmt=".3g"), "",
-            study.to_markdown(index=False, floatfmt=".4g"), ""]  # fmt: skip
+    text = [
+        "# The accuracy study",
+        "",
+        cheapest(study).to_markdown(index=False, floatfmt=".3g"),
+        "",
+        study.to_markdown(index=False, floatfmt=".4g"),
+        "",
+    ]
     return "\n".join(text)
 
 
@@ -162,16 +171,22 @@ def cheapest(study: pd.DataFrame, levels=(0.10, 0.03, 0.01)) -> pd.DataFrame:
         for level in levels:
             ok = group[bound <= level]
             row = ok.loc[ok["seconds"].idxmin()] if len(ok) else None
-            out.append({
-                "base": base, "level": level,
-                "seconds": float(row["seconds"]) if row is not None else float("nan"),
-                "variant": _label(row) if row is not None else "not reached",
-                "closest": _label(closest) if closest is not None else "",
-                "closest_bound": float(bound.min()),
-                "limited_by": ("statistics" if closest["beta_err"] / closest["theory_beta"] > closest["beta_error"]
-                               else "bias") if closest is not None else "",
-                "knob_moving_beta_most": str(spread.idxmax()) if spread.notna().any() else "",
-            })  # fmt: skip
+            out.append(
+                {
+                    "base": base,
+                    "level": level,
+                    "seconds": float(row["seconds"]) if row is not None else float("nan"),
+                    "variant": _label(row) if row is not None else "not reached",
+                    "closest": _label(closest) if closest is not None else "",
+                    "closest_bound": float(bound.min()),
+                    "limited_by": (
+                        "statistics" if closest["beta_err"] / closest["theory_beta"] > closest["beta_error"] else "bias"
+                    )
+                    if closest is not None
+                    else "",
+                    "knob_moving_beta_most": str(spread.idxmax()) if spread.notna().any() else "",
+                }
+            )
     return pd.DataFrame(out)
 
 

@@ -280,8 +280,20 @@ TABLES = (
         summarise=lambda df: df[[c for c in ANSWERED if c in df]],
     ),
 )
-ANSWERED = ["family", "quantity", "sizes", "at_L_max", "x_inf", "x_inf_err", "theory", "z_theory", "z_drop",
-            "form_ok", "answer", "L_within"]  # fmt: skip
+ANSWERED = [
+    "family",
+    "quantity",
+    "sizes",
+    "at_L_max",
+    "x_inf",
+    "x_inf_err",
+    "theory",
+    "z_theory",
+    "z_drop",
+    "form_ok",
+    "answer",
+    "L_within",
+]
 # The tables a results folder holds outside its benchmarks/ folders, by the name the page gives them
 RESULT_TABLES = {
     "study/accuracy.parquet": "accuracy",

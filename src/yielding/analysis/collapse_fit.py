@@ -104,8 +104,18 @@ def _quality(T, imposed, measured, err, sigma_measured, starts, psi, inv_alpha, 
 
 def measure(c: Curves, psi: float, inv_alpha: float, sigma_c: float, n_min: int = 0) -> tuple[float, int]:
     """The collapse measure S of :func:`_quality` at these exponents, and the points it counts."""
-    return _quality(c.T, c.imposed, c.measured, c.err, c.measured_name == "sigma", c.starts,
-                    float(psi), float(inv_alpha), float(sigma_c), int(n_min))  # fmt: skip
+    return _quality(
+        c.T,
+        c.imposed,
+        c.measured,
+        c.err,
+        c.measured_name == "sigma",
+        c.starts,
+        float(psi),
+        float(inv_alpha),
+        float(sigma_c),
+        int(n_min),
+    )
 
 
 def overlap_minimum(c: Curves) -> int:
@@ -149,8 +159,13 @@ def _global_min(S, bounds, grid: int):
     start = land.loc[land["S"].idxmin(), ["psi", "inv_alpha", "sigma_c"]].to_numpy(float)
     steps = 0.05 * np.array([hi - lo for lo, hi in bounds])
     simplex = np.clip(np.vstack([start, start + np.diag(steps)]), *np.transpose(bounds))
-    res = minimize(S, start, method="Nelder-Mead", bounds=bounds,
-                   options={"initial_simplex": simplex, "xatol": 1e-5, "fatol": 1e-6, "maxfev": 3000})  # fmt: skip
+    res = minimize(
+        S,
+        start,
+        method="Nelder-Mead",
+        bounds=bounds,
+        options={"initial_simplex": simplex, "xatol": 1e-5, "fatol": 1e-6, "maxfev": 3000},
+    )
     return land, res.x, float(res.fun)
 
 
@@ -208,9 +223,17 @@ def fit_collapse(
         )
     parts = [land.assign(part="grid"), boot.assign(part="bootstrap")]
     if window_boot > 0:
-        search = {"psi_range": psi_range, "inv_alpha_range": inv_alpha_range, "grid": grid, "n_boot": window_boot,
-                  "boot_grid": boot_grid, "seed": seed, "sigma_c": sigma_c, "sigma_c_err": sigma_c_err,
-                  "window_boot": 0}  # fmt: skip
+        search = {
+            "psi_range": psi_range,
+            "inv_alpha_range": inv_alpha_range,
+            "grid": grid,
+            "n_boot": window_boot,
+            "boot_grid": boot_grid,
+            "seed": seed,
+            "sigma_c": sigma_c,
+            "sigma_c_err": sigma_c_err,
+            "window_boot": 0,
+        }
         variants = _window_fits(c, search)
         result.update(window_systematic(result, variants))
         parts.append(variants.assign(part="window"))
@@ -231,10 +254,28 @@ def _window_fits(c: Curves, search: dict) -> pd.DataFrame:
             fit, _ = fit_collapse(variant, **search)
         except Refused:
             continue
-        rows.append({"variant": name, **{k: fit[k] for k in ("psi", "psi_err", "inv_alpha", "inv_alpha_err",
-                                                             "sigma_c", "S_min", "n_points", "at_bound")}})  # fmt: skip
-    return pd.DataFrame(rows, columns=["variant", "psi", "psi_err", "inv_alpha", "inv_alpha_err", "sigma_c", "S_min",
-                                       "n_points", "at_bound"])  # fmt: skip
+        rows.append(
+            {
+                "variant": name,
+                **{
+                    k: fit[k]
+                    for k in (
+                        "psi",
+                        "psi_err",
+                        "inv_alpha",
+                        "inv_alpha_err",
+                        "sigma_c",
+                        "S_min",
+                        "n_points",
+                        "at_bound",
+                    )
+                },
+            }
+        )
+    return pd.DataFrame(
+        rows,
+        columns=["variant", "psi", "psi_err", "inv_alpha", "inv_alpha_err", "sigma_c", "S_min", "n_points", "at_bound"],
+    )
 
 
 def window_systematic(fit: dict, variants: pd.DataFrame) -> dict:
@@ -255,8 +296,9 @@ def window_systematic(fit: dict, variants: pd.DataFrame) -> dict:
     return out
 
 
-def _bootstrap(c: Curves, bounds, n_min: int, scale: float, n_boot: int, grid: int, seed: int,
-               sigma_c_err: float = 0.0) -> pd.DataFrame:  # fmt: skip
+def _bootstrap(
+    c: Curves, bounds, n_min: int, scale: float, n_boot: int, grid: int, seed: int, sigma_c_err: float = 0.0
+) -> pd.DataFrame:
     """The global search's best (psi, 1/alpha, sigma_c, S, beta) on ``n_boot`` replicas of the
     curves redrawn within their error bars times ``scale`` (replicas without overlap dropped);
     with ``sigma_c_err > 0`` (sigma_c held), each replica holds sigma_c at its own draw."""

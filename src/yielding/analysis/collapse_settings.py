@@ -3,9 +3,15 @@ the flow curve's rows (:func:`yielding.analysis.collapse_curves.select`, same na
 search (:func:`yielding.analysis.collapse_fit.fit_collapse`, config key -> argument)."""
 
 SELECTION = ("T_max", "sigma_min", "sigma_max", "gdot_min", "gdot_max", "min_snr")
-SEARCH = {"psi_range": "psi_range", "inv_alpha_range": "inv_alpha_range", "grid": "grid",
-          "bootstrap": "n_boot", "bootstrap_grid": "boot_grid", "seed": "seed",
-          "window_bootstrap": "window_boot"}  # fmt: skip
+SEARCH = {
+    "psi_range": "psi_range",
+    "inv_alpha_range": "inv_alpha_range",
+    "grid": "grid",
+    "bootstrap": "n_boot",
+    "bootstrap_grid": "boot_grid",
+    "seed": "seed",
+    "window_bootstrap": "window_boot",
+}
 
 
 def arguments(settings: dict) -> tuple[dict, dict]:

@@ -156,8 +156,21 @@ def size_table(members: list[dict]) -> pd.DataFrame:
     return pd.concat(rows, ignore_index=True)
 
 
-SHOWN = ["family", "L", "sigma_c_T0", "sigma_c_T0_err", "beta_T0", "beta_T0_err", "psi", "psi_err",
-         "inv_alpha", "inv_alpha_err", "T0_ok", "collapse_ok", "free_fit_ok"]  # fmt: skip
+SHOWN = [
+    "family",
+    "L",
+    "sigma_c_T0",
+    "sigma_c_T0_err",
+    "beta_T0",
+    "beta_T0_err",
+    "psi",
+    "psi_err",
+    "inv_alpha",
+    "inv_alpha_err",
+    "T0_ok",
+    "collapse_ok",
+    "free_fit_ok",
+]
 
 
 def markdown(sizes: pd.DataFrame, table: pd.DataFrame) -> str:

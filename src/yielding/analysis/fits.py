@@ -247,9 +247,18 @@ def _power_law_record(fit, boot_err: np.ndarray) -> dict:
 def _points_used(rows: pd.DataFrame, n_candidates: int, rule: str, p_min: float, n_boot: int, measured: str) -> dict:
     """The part of a T = 0 fit's record that says which points it used, and by which rule."""
     sigma, gdot = rows["sigma"].to_numpy(float), rows["gdot"].to_numpy(float)
-    return {"n_points": len(rows), "n_candidates": n_candidates, "range_rule": rule, "p_min": p_min, "n_boot": n_boot,
-            "gdot_min": float(gdot.min()), "gdot_max": float(gdot.max()), "sigma_min": float(sigma.min()),
-            "sigma_max": float(sigma.max()), "measured": measured}  # fmt: skip
+    return {
+        "n_points": len(rows),
+        "n_candidates": n_candidates,
+        "range_rule": rule,
+        "p_min": p_min,
+        "n_boot": n_boot,
+        "gdot_min": float(gdot.min()),
+        "gdot_max": float(gdot.max()),
+        "sigma_min": float(sigma.min()),
+        "sigma_max": float(sigma.max()),
+        "measured": measured,
+    }
 
 
 def _flat_record(flat: dict, rows: pd.DataFrame, n_candidates: int, p_min: float, n_boot: int) -> dict:

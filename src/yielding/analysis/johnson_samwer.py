@@ -39,8 +39,11 @@ def sigma_at_gdot(table: pd.DataFrame, levels, min_snr: float = 3.0) -> pd.DataF
             t = (lv - L[i]) / (L[j] - L[i])
             slope = (s[j] - s[i]) / (L[j] - L[i])
             linear = s[i] + t * (s[j] - s[i])
-            stat = np.sqrt((1 - t) ** 2 * ds[i] ** 2 + t**2 * ds[j] ** 2
-                           + slope**2 * ((1 - t) ** 2 * dl[i] ** 2 + t**2 * dl[j] ** 2))  # fmt: skip
+            stat = np.sqrt(
+                (1 - t) ** 2 * ds[i] ** 2
+                + t**2 * ds[j] ** 2
+                + slope**2 * ((1 - t) ** 2 * dl[i] ** 2 + t**2 * dl[j] ** 2)
+            )
             others = [k for k in (i - 1, j + 1) if 0 <= k < len(L)]
             interp = 0.0
             if others:

@@ -39,8 +39,17 @@ def master_points(table: pd.DataFrame, fit_T0, psi: float, inv_alpha: float, min
     else:
         err = (s0 - fit_T0["sigma_c"]) / (fit_T0["beta"] * gdot) * rows["gdot_err"].to_numpy(float)
     tx = T**inv_alpha
-    return pd.DataFrame({"T": T, "gdot": gdot, "sigma": sigma, "sigma_T0": s0,
-                         "x": gdot / T**psi, "y": (s0 - sigma) / tx, "y_err": err / tx})  # fmt: skip
+    return pd.DataFrame(
+        {
+            "T": T,
+            "gdot": gdot,
+            "sigma": sigma,
+            "sigma_T0": s0,
+            "x": gdot / T**psi,
+            "y": (s0 - sigma) / tx,
+            "y_err": err / tx,
+        }
+    )
 
 
 def _initial_guess(x, y, err, inv_alpha):

@@ -14,8 +14,10 @@ Z_MAX = 2.0  # theory lies inside our uncertainty when |fit - theory| <= Z_MAX s
 # the same for (psi, 1/alpha) together: d2 <= D2_MAX, the region of a 2-dimensional normal law of the same
 # probability P = erf(Z_MAX / sqrt 2), the chi2 (2 dof) quantile -2 ln(1 - P) (6.18 for Z_MAX = 2)
 D2_MAX = -2.0 * math.log(math.erfc(Z_MAX / math.sqrt(2.0)))
-JS_FORMS = {"js_log": ("Johnson-Samwer, log form", ["C0", "C", "C_prime"]),
-            "js_regularised": ("Johnson-Samwer, regularised", ["C", "C_prime", "kappa"])}  # fmt: skip
+JS_FORMS = {
+    "js_log": ("Johnson-Samwer, log form", ["C0", "C", "C_prime"]),
+    "js_regularised": ("Johnson-Samwer, regularised", ["C", "C_prime", "kappa"]),
+}
 NAMES = {"C0": "C0", "C": "C", "C_prime": "C'", "kappa": "kappa"}
 PAPER_KEYS = {"js_log": "johnson_samwer_log", "js_regularised": "johnson_samwer_regularised"}
 
@@ -58,30 +60,49 @@ def exponents(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
     out = []
     for scene, th in theory.items():
         beta_th = th["psi"] / th["inv_alpha"]
-        row = {"scene": scene, "theory_psi": th["psi"], "theory_inv_alpha": th["inv_alpha"], "theory_beta": beta_th,
-               "paper_sigma_c": th.get("paper", {}).get("sigma_c", np.nan),
-               "paper_beta": th.get("paper", {}).get("beta", np.nan)}  # fmt: skip
+        row = {
+            "scene": scene,
+            "theory_psi": th["psi"],
+            "theory_inv_alpha": th["inv_alpha"],
+            "theory_beta": beta_th,
+            "paper_sigma_c": th.get("paper", {}).get("sigma_c", np.nan),
+            "paper_beta": th.get("paper", {}).get("beta", np.nan),
+        }
         t0 = _record(fits, scene, T0Fit)
         if t0 is not None:
-            row.update(sigma_c_T0=t0.sigma_c, sigma_c_T0_err=t0.sigma_c_boot_err, beta_T0=t0.beta,
-                       beta_T0_err=t0.beta_boot_err, T0_chi2_dof=t0.chi2_dof, T0_n_points=t0.n_points,
-                       T0_shape=t0.shape)  # fmt: skip
+            row.update(
+                sigma_c_T0=t0.sigma_c,
+                sigma_c_T0_err=t0.sigma_c_boot_err,
+                beta_T0=t0.beta,
+                beta_T0_err=t0.beta_boot_err,
+                T0_chi2_dof=t0.chi2_dof,
+                T0_n_points=t0.n_points,
+                T0_shape=t0.shape,
+            )
             row.update(spread(fits, scene))
             samples = row["beta_spread"] if np.isfinite(row["beta_spread"]) else 0.0
             row.update(beta_T0_z=pull(t0.beta, np.hypot(t0.beta_boot_err, samples), beta_th))
         c = _record(fits, scene, CollapseFit)
         if c is not None:
             free = not c.at_bound  # a fit at the edge of its box constrains nothing: no pull
-            for key, value, err, truth in ((("psi", c.psi, c.psi_err, th["psi"]),
-                                            ("inv_alpha", c.inv_alpha, c.inv_alpha_err, th["inv_alpha"]),
-                                            ("beta", c.beta, c.beta_err, beta_th))):  # fmt: skip
+            for key, value, err, truth in (
+                ("psi", c.psi, c.psi_err, th["psi"]),
+                ("inv_alpha", c.inv_alpha, c.inv_alpha_err, th["inv_alpha"]),
+                ("beta", c.beta, c.beta_err, beta_th),
+            ):
                 z = pull(value, err, truth) if free else np.nan
                 row.update({key: value, f"{key}_err": err, f"{key}_z": z})
-            row.update(sigma_c_collapse=c.sigma_c, sigma_c_collapse_err=c.sigma_c_err, S_min=c.S_min,
-                       theory_S=c.theory_S, collapse_at_bound=bool(c.at_bound),
-                       theory_d2=d2(c, th["psi"], th["inv_alpha"]), psi_window_sys=c.psi_window_sys,
-                       inv_alpha_window_sys=c.inv_alpha_window_sys,
-                       theory_d2_window=d2(c, th["psi"], th["inv_alpha"], window=True))  # fmt: skip
+            row.update(
+                sigma_c_collapse=c.sigma_c,
+                sigma_c_collapse_err=c.sigma_c_err,
+                S_min=c.S_min,
+                theory_S=c.theory_S,
+                collapse_at_bound=bool(c.at_bound),
+                theory_d2=d2(c, th["psi"], th["inv_alpha"]),
+                psi_window_sys=c.psi_window_sys,
+                inv_alpha_window_sys=c.inv_alpha_window_sys,
+                theory_d2_window=d2(c, th["psi"], th["inv_alpha"], window=True),
+            )
         out.append(row)
     table = pd.DataFrame(out)
     for z in [k for k in table.columns if k.endswith("_z")]:
@@ -107,8 +128,7 @@ def constants(fits: pd.DataFrame, theory: dict) -> pd.DataFrame:
         row = {"scene": scene, "fit": fit, "form": label}
         for k in keys:
             row.update({k: getattr(r, k), f"{k}_err": getattr(r, f"{k}_err"), f"paper_{k}": paper.get(k, np.nan)})
-        row.update(chi2_dof=r.chi2 / r.dof if r.dof > 0 else np.nan, n_points=r.n_points,
-                   at_bound=bool(r.at_bound))  # fmt: skip
+        row.update(chi2_dof=r.chi2 / r.dof if r.dof > 0 else np.nan, n_points=r.n_points, at_bound=bool(r.at_bound))
         out.append(row)
     return pd.DataFrame(out)
 
@@ -117,8 +137,11 @@ def summary_table(fits: pd.DataFrame, theory: dict, figures: dict | None = None)
     """{"exponents": :func:`exponents` with the verdict's criteria, "constants": :func:`constants`,
     "figures": each paper figure's verdict (:func:`yielding.analysis.verdict.figure_verdicts`)}"""
     table = exponents(fits, theory)
-    return {"exponents": table, "constants": constants(fits, theory),
-            "figures": verdict.figure_verdicts(table, figures or {})}  # fmt: skip
+    return {
+        "exponents": table,
+        "constants": constants(fits, theory),
+        "figures": verdict.figure_verdicts(table, figures or {}),
+    }
 
 
 def plus_minus(value, err, digits: int = 3) -> str:
@@ -148,8 +171,10 @@ def _joint_verdict(table: pd.DataFrame) -> pd.Series:
             return "box edge" if bool(r.get("collapse_at_bound", False)) else ""
         text = f"{'yes' if r['psi_inv_alpha_consistent'] else 'no'} (d2 = {r['theory_d2']:.3g})"
         if np.isfinite(r.get("theory_d2_window", np.nan)):
-            text += f"; with the window: {'yes' if r['psi_inv_alpha_consistent_window'] else 'no'} " \
-                    f"(d2 = {r['theory_d2_window']:.3g})"  # fmt: skip
+            text += (
+                f"; with the window: {'yes' if r['psi_inv_alpha_consistent_window'] else 'no'} "
+                f"(d2 = {r['theory_d2_window']:.3g})"
+            )
         return text
 
     return table.apply(one, axis=1)
@@ -164,28 +189,38 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
         return [plus_minus(v, d, digits) for v, d in zip(e.get(key, nan), e.get(f"{key}_err", nan), strict=True)]
 
     def pm_window(key):
-        return [text + (f" (window ± {w:.2g})" if np.isfinite(w) and text else "")
-                for text, w in zip(pm(key), e.get(f"{key}_window_sys", nan), strict=True)]  # fmt: skip
+        return [
+            text + (f" (window ± {w:.2g})" if np.isfinite(w) and text else "")
+            for text, w in zip(pm(key), e.get(f"{key}_window_sys", nan), strict=True)
+        ]
 
-    shown = pd.DataFrame({
-        "scene": e["scene"],
-        "sigma_c (T = 0 fit)": pm("sigma_c_T0", 4),
-        "beta (T = 0 fit)": pm("beta_T0"),
-        "sigma_c (collapse)": pm("sigma_c_collapse", 4),
-        "psi": pm_window("psi"),
-        "1/alpha": pm_window("inv_alpha"),
-        "beta = psi alpha": pm("beta"),
-        "S_min (theory)": [f"{s:.3g} ({t:.3g})" if np.isfinite(s) else "" for s, t in
-                           zip(e.get("S_min", nan), e.get("theory_S", nan), strict=True)],
-        "theory beta, psi, 1/alpha": [f"{b:.4g}, {p:.4g}, {a:.4g}" for b, p, a in
-                                      zip(e["theory_beta"], e["theory_psi"], e["theory_inv_alpha"], strict=True)],
-        "paper sigma_c, beta": [", ".join(f"{v:.4g}" if np.isfinite(v) else "-" for v in pair)
-                                for pair in zip(e.get("paper_sigma_c", nan), e.get("paper_beta", nan), strict=True)],
-        "beta (T = 0) fits theory": _verdict(e, "beta_T0"),
-        "psi fits theory": _verdict(e, "psi"),
-        "1/alpha fits theory": _verdict(e, "inv_alpha"),
-        "(psi, 1/alpha) fits theory": _joint_verdict(e),
-    })  # fmt: skip
+    shown = pd.DataFrame(
+        {
+            "scene": e["scene"],
+            "sigma_c (T = 0 fit)": pm("sigma_c_T0", 4),
+            "beta (T = 0 fit)": pm("beta_T0"),
+            "sigma_c (collapse)": pm("sigma_c_collapse", 4),
+            "psi": pm_window("psi"),
+            "1/alpha": pm_window("inv_alpha"),
+            "beta = psi alpha": pm("beta"),
+            "S_min (theory)": [
+                f"{s:.3g} ({t:.3g})" if np.isfinite(s) else ""
+                for s, t in zip(e.get("S_min", nan), e.get("theory_S", nan), strict=True)
+            ],
+            "theory beta, psi, 1/alpha": [
+                f"{b:.4g}, {p:.4g}, {a:.4g}"
+                for b, p, a in zip(e["theory_beta"], e["theory_psi"], e["theory_inv_alpha"], strict=True)
+            ],
+            "paper sigma_c, beta": [
+                ", ".join(f"{v:.4g}" if np.isfinite(v) else "-" for v in pair)
+                for pair in zip(e.get("paper_sigma_c", nan), e.get("paper_beta", nan), strict=True)
+            ],
+            "beta (T = 0) fits theory": _verdict(e, "beta_T0"),
+            "psi fits theory": _verdict(e, "psi"),
+            "1/alpha fits theory": _verdict(e, "inv_alpha"),
+            "(psi, 1/alpha) fits theory": _joint_verdict(e),
+        }
+    )
     lines = ["# Summary: fitted exponents against the theory", ""]
     f = tables.get("figures", pd.DataFrame())
     if len(f):
@@ -214,32 +249,45 @@ def summary_markdown(tables: dict[str, pd.DataFrame]) -> str:
     ]
     if "collapse_at_bound" in e and e["collapse_at_bound"].fillna(False).astype(bool).any():
         flagged = ", ".join(e.loc[e["collapse_at_bound"].fillna(False).astype(bool), "scene"])
-        lines += [f"Collapse fits with psi or 1/alpha at the edge of the searched box (box edge: the data "
-                  f"do not constrain them there, and no pull is given): {flagged}.", ""]  # fmt: skip
+        lines += [
+            f"Collapse fits with psi or 1/alpha at the edge of the searched box (box edge: the data "
+            f"do not constrain them there, and no pull is given): {flagged}.",
+            "",
+        ]
     if "disorder_samples" in e and (e["disorder_samples"] > 1).any():
         d = e[e["disorder_samples"] > 1]
         samples = {"scene": d["scene"], "disorder samples": d["disorder_samples"].astype(int)}
         for key, digits in (("sigma_c", 4), ("beta", 3)):
             samples[f"{key}: mean of the samples"] = [f"{m:.{digits}g}" for m in d[f"{key}_sample_mean"]]
-            samples[f"{key}: error, spread"] = [f"{a:.2g}, {b:.2g}" for a, b in
-                                                zip(d[f"{key}_T0_err"], d[f"{key}_spread"], strict=True)]  # fmt: skip
-        lines += ["## Disorder samples", "",
-                  "The T = 0 fit's statistical error (one disorder sample, the scene's own) beside the",
-                  "standard deviation of sigma_c and beta over the scene's disorder samples, and their mean:",
-                  "", pd.DataFrame(samples).to_markdown(index=False), ""]  # fmt: skip
+            samples[f"{key}: error, spread"] = [
+                f"{a:.2g}, {b:.2g}" for a, b in zip(d[f"{key}_T0_err"], d[f"{key}_spread"], strict=True)
+            ]
+        lines += [
+            "## Disorder samples",
+            "",
+            "The T = 0 fit's statistical error (one disorder sample, the scene's own) beside the",
+            "standard deviation of sigma_c and beta over the scene's disorder samples, and their mean:",
+            "",
+            pd.DataFrame(samples).to_markdown(index=False),
+            "",
+        ]
     c = tables["constants"]
     if len(c):
         rows = []
         for _, r in c.iterrows():
             keys = [k for k in ("C0", "C", "C_prime", "kappa") if k in r and np.isfinite(r[k])]
-            rows.append({
-                "scene": r["scene"], "form": r["form"],
-                "constants": ", ".join(f"{NAMES[k]} = {plus_minus(r[k], r[f'{k}_err'])}" for k in keys)
-                + (" (at a bound)" if r["at_bound"] else ""),
-                "paper": ", ".join(f"{NAMES[k]} = {r[f'paper_{k}']:.4g}" for k in keys
-                                   if np.isfinite(r.get(f"paper_{k}", np.nan))),
-                "chi2/dof": f"{r['chi2_dof']:.3g}", "points": int(r["n_points"]),
-            })  # fmt: skip
-        lines += ["## Master-curve and Johnson-Samwer constants", "",
-                  pd.DataFrame(rows).to_markdown(index=False), ""]  # fmt: skip
+            rows.append(
+                {
+                    "scene": r["scene"],
+                    "form": r["form"],
+                    "constants": ", ".join(f"{NAMES[k]} = {plus_minus(r[k], r[f'{k}_err'])}" for k in keys)
+                    + (" (at a bound)" if r["at_bound"] else ""),
+                    "paper": ", ".join(
+                        f"{NAMES[k]} = {r[f'paper_{k}']:.4g}" for k in keys if np.isfinite(r.get(f"paper_{k}", np.nan))
+                    ),
+                    "chi2/dof": f"{r['chi2_dof']:.3g}",
+                    "points": int(r["n_points"]),
+                }
+            )
+        lines += ["## Master-curve and Johnson-Samwer constants", "", pd.DataFrame(rows).to_markdown(index=False), ""]
     return "\n".join(lines)

@@ -4,13 +4,13 @@ of the accuracy and finite-size studies."""
 import json
 from pathlib import Path
 
-from .. import composed
 from ..errors import ConfigError
 from ..io import provenance, write_bytes
 from .args import integer, json_object, positive
 
 
 def cmd_estimate(args) -> None:
+    from .. import composed
     from ..estimate import report
 
     config = composed.read(args.config).config
@@ -31,6 +31,7 @@ def cmd_calibrate_kernels(args) -> None:
 
 
 def cmd_check_config(args) -> None:
+    from .. import composed
     from ..scenes import point_scene, sample_scenes, scene_points
 
     found = composed.read(args.config)
@@ -46,7 +47,7 @@ def cmd_check_config(args) -> None:
 
 
 def cmd_study(args) -> None:
-    from .. import study
+    from .. import composed, study
     from ..figures.accuracy import accuracy
     from ..provenance import write_table
 
@@ -86,12 +87,18 @@ def register(sub) -> None:
     p.add_argument("config", metavar="CONFIG.yaml")
     p.add_argument("--results", default="results", metavar="DIR", help="a run's results folder (its points, ...)")
     p.add_argument("--cores", type=integer(1), default=2, help="cores the wall time is given for")
-    p.add_argument("--study", action="store_true",
-                   help="the config's accuracy study instead (its variants' new points, from their scenes' "
-                   "records)")  # fmt: skip
-    p.add_argument("--speed", type=positive, default=None,
-                   help="seconds here per second where the records ran (default: from both machines' "
-                   "calibrate-kernels, or 1 on the same machine)")  # fmt: skip
+    p.add_argument(
+        "--study",
+        action="store_true",
+        help="the config's accuracy study instead (its variants' new points, from their scenes' records)",
+    )
+    p.add_argument(
+        "--speed",
+        type=positive,
+        default=None,
+        help="seconds here per second where the records ran (default: from both machines' "
+        "calibrate-kernels, or 1 on the same machine)",
+    )
     p.set_defaults(func=cmd_estimate)
     p = sub.add_parser("calibrate-kernels", help="time a fixed workload of each kernel on this machine (about 30 s)")
     p.add_argument(
@@ -103,9 +110,13 @@ def register(sub) -> None:
         "study",
         help="the accuracy study's table (Parquet, Markdown) and a figure per scene, from its variants' fits",
     )
-    p.add_argument("--spec", required=True, type=json_object,
-                   help="JSON {variants: [{base, knob, value, flow, t0, collapse}], theory: {scene: {psi, inv_alpha}}, "
-                   "exact_sigma_c: {scene: value}}")  # fmt: skip
+    p.add_argument(
+        "--spec",
+        required=True,
+        type=json_object,
+        help="JSON {variants: [{base, knob, value, flow, t0, collapse}], theory: {scene: {psi, inv_alpha}}, "
+        "exact_sigma_c: {scene: value}}",
+    )
     p.add_argument(
         "--paper",
         default="",

@@ -42,14 +42,29 @@ def accuracy(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
         shown = rows[np.isfinite(rows[measure]) & (rows[measure] > 0)]
         for knob, group in shown.groupby("knob", sort=False):
             if knob == "default":
-                ax.errorbar(group["seconds"], group[measure], yerr=_stat_err(group, measure), fmt="*",
-                            color="black", ms=14, label="this config", zorder=3)  # fmt: skip
+                ax.errorbar(
+                    group["seconds"],
+                    group[measure],
+                    yerr=_stat_err(group, measure),
+                    fmt="*",
+                    color="black",
+                    ms=14,
+                    label="this config",
+                    zorder=3,
+                )
                 continue
-            ax.errorbar(group["seconds"], group[measure], yerr=_stat_err(group, measure), fmt="o",
-                        color=colors[knob], label=knob)  # fmt: skip
+            ax.errorbar(
+                group["seconds"],
+                group[measure],
+                yerr=_stat_err(group, measure),
+                fmt="o",
+                color=colors[knob],
+                label=knob,
+            )
             for _, r in group.iterrows():
-                ax.annotate(str(r["value"]), (r["seconds"], r[measure]), fontsize=7, xytext=(3, 3),
-                            textcoords="offset points")  # fmt: skip
+                ax.annotate(
+                    str(r["value"]), (r["seconds"], r[measure]), fontsize=7, xytext=(3, 3), textcoords="offset points"
+                )
         front = shown[shown[f"pareto_{measure}"]].sort_values("seconds")
         if len(front):
             ax.step(front["seconds"], front[measure], where="post", color="0.5", lw=1)

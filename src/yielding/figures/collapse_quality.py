@@ -35,14 +35,23 @@ def _landscape_panel(ax, fit, land) -> list[pd.DataFrame]:
         e = _ellipse(boot[["psi", "inv_alpha"]], level)
         ax.plot(e[:, 0], e[:, 1], ls, color="white", lw=1, label=f"{100 * level:.0f} % region")
         curves.append(pd.DataFrame({"curve": f"region_{level:g}", "psi": e[:, 0], "inv_alpha": e[:, 1]}))
-    label = (rf"fit: $\psi$ = {fit.psi:.3g} ± {fit.psi_err:.2g}, "
-             rf"$1/\alpha$ = {fit.inv_alpha:.3g} ± {fit.inv_alpha_err:.2g}")  # fmt: skip
+    label = (
+        rf"fit: $\psi$ = {fit.psi:.3g} ± {fit.psi_err:.2g}, "
+        rf"$1/\alpha$ = {fit.inv_alpha:.3g} ± {fit.inv_alpha_err:.2g}"
+    )
     ax.plot(fit.psi, fit.inv_alpha, "*", color="red", ms=12, label=label)
     window = land[land["part"] == "window"]
     if len(window):
         sys = rf" (window ± {fit.psi_window_sys:.2g}, ± {fit.inv_alpha_window_sys:.2g})"
-        ax.plot(window["psi"], window["inv_alpha"], "D", mfc="none", color="orange", ms=6,
-                label="fits less one edge of the window" + sys)  # fmt: skip
+        ax.plot(
+            window["psi"],
+            window["inv_alpha"],
+            "D",
+            mfc="none",
+            color="orange",
+            ms=6,
+            label="fits less one edge of the window" + sys,
+        )
     if np.isfinite(fit.theory_psi):
         theory = rf"theory: $\psi$ = {fit.theory_psi:.4g}, $1/\alpha$ = {fit.theory_inv_alpha:.4g}"
         ax.plot(fit.theory_psi, fit.theory_inv_alpha, "X", color="magenta", ms=10, label=theory)
@@ -75,8 +84,16 @@ def collapse_quality(name: str, spec: dict, inputs: list[str], pdf: str) -> None
     for rows, faded in ((flowing.drop(used.index), True), (used, False)):
         scaled = collapse(rows, fit.sigma_c, fit.psi, fit.inv_alpha)
         for T, pts in scaled.groupby("T"):
-            ax_c.errorbar(pts["x"], pts["y"], xerr=pts["x_err"], yerr=pts["y_err"], fmt="o", ms=4,
-                          color="lightgray" if faded else colors[T], label=None if faded else f"T = {T:g}")  # fmt: skip
+            ax_c.errorbar(
+                pts["x"],
+                pts["y"],
+                xerr=pts["x_err"],
+                yerr=pts["y_err"],
+                fmt="o",
+                ms=4,
+                color="lightgray" if faded else colors[T],
+                label=None if faded else f"T = {T:g}",
+            )
         numbers.append(scaled.assign(panel="b", curve="unused" if faded else "used"))
     ax_c.set_yscale("log")
     ax_c.axvline(0.0, color="gray", ls=":", lw=1)

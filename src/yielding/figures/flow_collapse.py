@@ -59,8 +59,16 @@ def _collapse_panel(ax, table, sigma_c, psi, inv_alpha, colors, fontsize=10) -> 
     """gdot / T^psi against (sigma - sigma_c) / T^(1/alpha) of the flowing T > 0 points."""
     scaled = collapse(table[table["gdot"] > 0], sigma_c, psi, inv_alpha)
     for T, rows in scaled.groupby("T"):
-        ax.errorbar(rows["x"], rows["y"], xerr=rows["x_err"], yerr=rows["y_err"], fmt="o", ms=4, color=colors[T],
-                    label=f"T = {T:g}")  # fmt: skip
+        ax.errorbar(
+            rows["x"],
+            rows["y"],
+            xerr=rows["x_err"],
+            yerr=rows["y_err"],
+            fmt="o",
+            ms=4,
+            color=colors[T],
+            label=f"T = {T:g}",
+        )
     ax.set_yscale("log")
     ax.axvline(0.0, color="gray", ls=":", lw=1)
     ax.set_xlabel(rf"$(\sigma - \sigma_c) / T^{{{inv_alpha:.4g}}}$", fontsize=fontsize)
@@ -74,8 +82,11 @@ def _effective_beta_inset(ax, table, eff: FlowCollapseFit, colors) -> pd.DataFra
     inset = ax.inset_axes([0.55, 0.08, 0.42, 0.42])
     scaled = _collapse_panel(inset, table, eff.sigma_c, eff.psi, eff.inv_alpha, colors, fontsize=6)
     inset.tick_params(labelsize=6)
-    inset.set_title(rf"$\beta_{{eff}}$ = {eff.beta_eff:.3g} ± {eff.beta_eff_err:.2g} over "
-                    f"[{eff.dsigma_min:g}, {eff.dsigma_max:g}]", fontsize=6)  # fmt: skip
+    inset.set_title(
+        rf"$\beta_{{eff}}$ = {eff.beta_eff:.3g} ± {eff.beta_eff_err:.2g} over "
+        f"[{eff.dsigma_min:g}, {eff.dsigma_max:g}]",
+        fontsize=6,
+    )
     return scaled.assign(kind="collapse_effective_beta", beta_eff=eff.beta_eff, psi=eff.psi)
 
 

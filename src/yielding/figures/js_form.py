@@ -31,23 +31,38 @@ def js_form(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
     for i, g in enumerate(levels):
         color = cmap(0.85 * i / max(1, len(levels) - 1))
         pts = points[points["gdot"] == g]
-        ax.errorbar(pts["T"], pts["sigma"], yerr=pts["sigma_err"], fmt="o", ms=4, color=color,
-                    label=rf"$\dot\gamma$ = {g:g}")  # fmt: skip
+        ax.errorbar(
+            pts["T"], pts["sigma"], yerr=pts["sigma_err"], fmt="o", ms=4, color=color, label=rf"$\dot\gamma$ = {g:g}"
+        )
         T_log = T[T >= (g / log.C_prime) ** (1.0 / psi)]
         s_log = js_log(T_log, g, log.sigma_c, log.C0, log.C, log.C_prime, psi, inv_alpha, log.beta)
         s_full = js_regularised(T, g, fit_T0, full.C, full.C_prime, full.kappa, psi, inv_alpha)
         ax.plot(T_log, s_log, "--", color="red", lw=1)
         ax.plot(T, s_full, "-", color="gray", lw=1.2)
-        numbers += [pd.DataFrame({"curve": "js_log", "gdot": g, "T": T_log, "sigma": s_log}),
-                    pd.DataFrame({"curve": "js_regularised", "gdot": g, "T": T, "sigma": s_full})]  # fmt: skip
-    ax.plot([], [], "--", color="red", label=f"Johnson-Samwer, log form: C0 = {log.C0:.3g}, C = {log.C:.3g}, "
-            f"C' = {log.C_prime:.3g}")  # fmt: skip
-    ax.plot([], [], "-", color="gray", label=f"Johnson-Samwer, regularised: C = {full.C:.3g}, "
-            rf"C' = {full.C_prime:.3g}, $\kappa$ = {full.kappa:.3g}")  # fmt: skip
+        numbers += [
+            pd.DataFrame({"curve": "js_log", "gdot": g, "T": T_log, "sigma": s_log}),
+            pd.DataFrame({"curve": "js_regularised", "gdot": g, "T": T, "sigma": s_full}),
+        ]
+    ax.plot(
+        [],
+        [],
+        "--",
+        color="red",
+        label=f"Johnson-Samwer, log form: C0 = {log.C0:.3g}, C = {log.C:.3g}, C' = {log.C_prime:.3g}",
+    )
+    ax.plot(
+        [],
+        [],
+        "-",
+        color="gray",
+        label=f"Johnson-Samwer, regularised: C = {full.C:.3g}, "
+        rf"C' = {full.C_prime:.3g}, $\kappa$ = {full.kappa:.3g}",
+    )
     ax.set_xlabel("$T$")
     ax.set_ylabel(r"$\sigma$")
-    ax.set_title(rf"$\psi$ = {psi:.4g}, $1/\alpha$ = {inv_alpha:.4g}, $\sigma_c$ = {log.sigma_c:.4g} (T = 0 fit)",
-                 fontsize=9)  # fmt: skip
+    ax.set_title(
+        rf"$\psi$ = {psi:.4g}, $1/\alpha$ = {inv_alpha:.4g}, $\sigma_c$ = {log.sigma_c:.4g} (T = 0 fit)", fontsize=9
+    )
     ax.legend(fontsize=6)
     fig.suptitle(spec.get("caption", name), fontsize=9)
     save(fig, pd.concat(numbers, ignore_index=True).assign(figure=name, scene=log.scene), pdf)

@@ -31,16 +31,23 @@ def master_curve(name: str, spec: dict, inputs: list[str], pdf: str) -> None:
             ax.errorbar(pts["x"], pts["y"], yerr=pts["y_err"], fmt="o", ms=4, color=colors[T], label=f"T = {T:g}")
         x = np.geomspace(points["x"].min(), points["x"].max(), 200)
         y = master_y(x, fit.C, fit.C_prime, fit.kappa, fit.inv_alpha)
-        ax.plot(x, y, "-", color="gray", lw=1.5,
-                label=f"C = {fit.C:.3g}, C' = {fit.C_prime:.3g}, $\\kappa$ = {fit.kappa:.3g}")  # fmt: skip
+        ax.plot(
+            x,
+            y,
+            "-",
+            color="gray",
+            lw=1.5,
+            label=f"C = {fit.C:.3g}, C' = {fit.C_prime:.3g}, $\\kappa$ = {fit.kappa:.3g}",
+        )
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(rf"$x = \dot\gamma / T^{{{fit.psi:.4g}}}$")
         ax.set_ylabel(rf"$y = [\sigma(\dot\gamma, 0) - \sigma] / T^{{{fit.inv_alpha:.4g}}}$")
-        ax.set_title(f"({label}) {fit.scene}, chi2/dof = {fit.chi2 / max(fit.dof, 1):.3g}",
-                     fontsize=9)  # fmt: skip
+        ax.set_title(f"({label}) {fit.scene}, chi2/dof = {fit.chi2 / max(fit.dof, 1):.3g}", fontsize=9)
         ax.legend(fontsize=6)
-        numbers += [points.assign(panel=label, scene=fit.scene, curve="data"),
-                    pd.DataFrame({"panel": label, "scene": fit.scene, "curve": "fit", "x": x, "y": y})]  # fmt: skip
+        numbers += [
+            points.assign(panel=label, scene=fit.scene, curve="data"),
+            pd.DataFrame({"panel": label, "scene": fit.scene, "curve": "fit", "x": x, "y": y}),
+        ]
     fig.suptitle(spec.get("caption", name), fontsize=9)
     save(fig, pd.concat(numbers, ignore_index=True).assign(figure=name), pdf)

@@ -228,8 +228,14 @@ class HamiltonianSystem(SystemBase):
     def get_state(self) -> dict:
         """The physical state (strain and interval bookkeeping), to hand on along a chain; the
         strains and interval edges are relative to ``base`` (absolute strain ``base + e``)."""
-        return {"L": self.L, "e": self.e.copy(), "el": self.el.copy(), "er": self.er.copy(), "k": self.k.copy(),
-                "base": self.base}  # fmt: skip
+        return {
+            "L": self.L,
+            "e": self.e.copy(),
+            "el": self.el.copy(),
+            "er": self.er.copy(),
+            "k": self.k.copy(),
+            "base": self.base,
+        }
 
     def set_state(self, state: dict) -> None:
         check_lattice(self.L, state)

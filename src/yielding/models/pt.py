@@ -132,8 +132,17 @@ class PTSystem(SystemBase):
         dt = step_length(params, gdot)
         omega = float(params["omega"])
         self.dt = dt
-        self._p = Step(dt, k0, b * gdot * dt, a * (gdot * dt) ** H, math.sqrt(2.0 * self.T * dt), omega,
-                       omega_prefactor(omega), self.T, float(params["edge_dt"]))  # fmt: skip
+        self._p = Step(
+            dt,
+            k0,
+            b * gdot * dt,
+            a * (gdot * dt) ** H,
+            math.sqrt(2.0 * self.T * dt),
+            omega,
+            omega_prefactor(omega),
+            self.T,
+            float(params["edge_dt"]),
+        )
         self.H = H
         self.eps = float(params["eps"])
         self.noise_law = params["noise_law"]

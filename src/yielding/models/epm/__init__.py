@@ -132,9 +132,24 @@ class EPMSystem(SystemBase):
         self._acc, self._fill = 0.0, 0
         self._quiet = False  # no site active after the last step: a quiet stretch may follow
         self._run, self._streak = float(RUN_MIN), 0  # quiet runs: their running mean, the current one
-        self._model = _Model(self.T, self.alpha, self.dt, self.x_cut, self.p_cut, self.thermal, self.finite,
-                             self.event_driven, self.strain, self.y_min, self.y_scale, self.off_rate, self.v,
-                             real_space_sources(L), float(self.fft.real.sum()), self.sample_steps)  # fmt: skip
+        self._model = _Model(
+            self.T,
+            self.alpha,
+            self.dt,
+            self.x_cut,
+            self.p_cut,
+            self.thermal,
+            self.finite,
+            self.event_driven,
+            self.strain,
+            self.y_min,
+            self.y_scale,
+            self.off_rate,
+            self.v,
+            real_space_sources(L),
+            float(self.fft.real.sum()),
+            self.sample_steps,
+        )
 
     @property
     def load(self) -> float:
@@ -146,17 +161,43 @@ class EPMSystem(SystemBase):
 
     def _arrays(self) -> _Arrays:
         fft = self.fft
-        return _Arrays(self.s, self.sy, self.active, self.off, self.marks, self._idx, self._near_mask, self._near,
-                       self._bins, self._bits, self._wheel, self._src, self._field, fft.real, fft.plans,
-                       fft.spectrum_reals, fft.kernel_reals)  # fmt: skip
+        return _Arrays(
+            self.s,
+            self.sy,
+            self.active,
+            self.off,
+            self.marks,
+            self._idx,
+            self._near_mask,
+            self._near,
+            self._bins,
+            self._bits,
+            self._wheel,
+            self._src,
+            self._field,
+            fft.real,
+            fft.plans,
+            fft.spectrum_reals,
+            fft.kernel_reals,
+        )
 
     def _compiled(self, n_samples: int, out: np.ndarray, max_steps: int) -> tuple[int, int]:
         arrays = self._arrays()
-        counters = Counters(self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet,
-                            self._run, self._streak)  # fmt: skip
+        counters = Counters(
+            self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet, self._run, self._streak
+        )
         counters, done, n_new = _run(self._model, arrays, self.rng, counters, n_samples, out, max_steps)
-        (self.steps, self.sum_s, self.events, self.ffts, self._acc, self._fill, self._quiet, self._run,
-         self._streak) = counters  # fmt: skip
+        (
+            self.steps,
+            self.sum_s,
+            self.events,
+            self.ffts,
+            self._acc,
+            self._fill,
+            self._quiet,
+            self._run,
+            self._streak,
+        ) = counters
         return done, n_new
 
     def step(self) -> int:
@@ -185,8 +226,13 @@ class EPMSystem(SystemBase):
 
     def get_state(self) -> dict:
         """The physical state: stresses (loading included), thresholds, active sites."""
-        return {"L": self.L, "sigma": self.s + self.load, "sy": self.sy.copy(), "active": self.active.copy(),
-                "steps_left": np.where(self.active, self.off - self.steps, 0)}  # fmt: skip
+        return {
+            "L": self.L,
+            "sigma": self.s + self.load,
+            "sy": self.sy.copy(),
+            "active": self.active.copy(),
+            "steps_left": np.where(self.active, self.off - self.steps, 0),
+        }
 
     def set_state(self, state: dict) -> None:
         check_lattice(self.L, state)

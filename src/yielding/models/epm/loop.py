@@ -113,8 +113,25 @@ def _plastic(m, a, rng, step, sum_s, ffts, k):
         nxt = load + m.v
         if m.finite:  # the events that end renew before the update (which reads none of their arrays): still cached
             _renew_finite(a.sy, a.active, a.off, a.wheel, step, rng, m.y_min, m.y_scale)
-        sum_s, fft, ready = _propagate(a.s, a.src, a.idx, k, scale, a.greal, m.k_real, a.plans, a.spectrum, a.kernel,
-                                       a.field, a.sy, a.marks, nxt, mark, sum_s, m.g_sum)  # fmt: skip
+        sum_s, fft, ready = _propagate(
+            a.s,
+            a.src,
+            a.idx,
+            k,
+            scale,
+            a.greal,
+            m.k_real,
+            a.plans,
+            a.spectrum,
+            a.kernel,
+            a.field,
+            a.sy,
+            a.marks,
+            nxt,
+            mark,
+            sum_s,
+            m.g_sum,
+        )
         ffts += fft
         if not m.finite:
             _renew(a.sy, a.src, a.idx, k, rng, m.y_min, m.y_scale)
@@ -176,8 +193,24 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
             cap = m.sample_steps * (n_samples - done) - fill
             if m.thermal:  # look ahead AHEAD mean quiet runs, or twice the current one: a short cap is cheaper
                 cap = min(cap, max(AHEAD * int(run) + 64, 2 * streak))
-            k, kind, listed = _quiet_stretch(a.s, a.sy, steps, m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
-                                             m.thermal, cap, a.marks, a.near_mask, a.near, a.bins)  # fmt: skip
+            k, kind, listed = _quiet_stretch(
+                a.s,
+                a.sy,
+                steps,
+                m.v,
+                rng,
+                m.T,
+                m.alpha,
+                m.dt,
+                m.x_cut,
+                m.p_cut,
+                m.thermal,
+                cap,
+                a.marks,
+                a.near_mask,
+                a.near,
+                a.bins,
+            )
             q = k if kind == QUIET else k - 1
             acc, fill, written = _record_quiet(sum_s, n, steps, q, m.v, acc, fill, m.sample_steps, out[done:])
             done += written
@@ -200,15 +233,34 @@ def _run(m, a, rng, counters, n_samples, out, max_steps):
         full += 1
         k = 0  # finite events: the active sites
         if m.finite:
-            n_new, k = _finite_sources(a.s, a.sy, a.active, a.off, steps * m.v, steps, rng, m.T, m.alpha, m.dt,
-                                       m.x_cut, m.p_cut, m.thermal, m.off_rate, a.src, a.bits, a.wheel)  # fmt: skip
+            n_new, k = _finite_sources(
+                a.s,
+                a.sy,
+                a.active,
+                a.off,
+                steps * m.v,
+                steps,
+                rng,
+                m.T,
+                m.alpha,
+                m.dt,
+                m.x_cut,
+                m.p_cut,
+                m.thermal,
+                m.off_rate,
+                a.src,
+                a.bits,
+                a.wheel,
+            )
         elif listed >= 0:  # after a stretch that ends athermally: its near sites are the only candidates
-            n_new = _activate_listed(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
-                                     a.near, listed, a.marks)  # fmt: skip
+            n_new = _activate_listed(
+                a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, a.near, listed, a.marks
+            )
             listed = -1
         elif ready < 0:
-            n_new = _activate(a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut,
-                              m.thermal, a.marks)  # fmt: skip
+            n_new = _activate(
+                a.s, a.sy, a.active, steps * m.v, rng, m.T, m.alpha, m.dt, m.x_cut, m.p_cut, m.thermal, a.marks
+            )
         else:  # found by the last update (T = 0, instantaneous events)
             n_new = ready
         acc += sum_s / n + (steps - 0.5) * m.v

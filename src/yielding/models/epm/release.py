@@ -96,8 +96,9 @@ def _add_field(s, field, scale, sy, marks, load, mark):
 
 
 @njit(cache=True)
-def _propagate(s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field, sy, marks, load, mark, sum_s,
-               g_sum):  # fmt: skip
+def _propagate(
+    s, src, idx, k, scale, greal, k_real, plans, spectrum, kernel, field, sy, marks, load, mark, sum_s, g_sum
+):
     """``s += scale G * src`` for the ``k`` sources ``idx[:k]``; returns ``(sum(s), FFT used,
     sites marked)``. Up to ``k_real`` sources in real space, ``O(k N)`` with the propagator
     ``greal``, the sum then ``sum_s + scale g_sum sum_j src_j`` from the one before (``g_sum =

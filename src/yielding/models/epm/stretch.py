@@ -151,8 +151,9 @@ def _near_first(s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, d
                     h_b = counts[b] * _hazard(edges[b] - k * v, T, alpha, dt)
                     acc += h_b
                     if acc > level:
-                        found |= _mark_crossings(s, sy, near, bins, m, b, (steps0 + k) * v, rng, T, alpha, dt, h_b,
-                                                 marks)  # fmt: skip
+                        found |= _mark_crossings(
+                            s, sy, near, bins, m, b, (steps0 + k) * v, rng, T, alpha, dt, h_b, marks
+                        )
                         level = acc + rng.standard_exponential()
                 if found:
                     return k
@@ -249,8 +250,9 @@ def _quiet_stretch(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, thermal, k
             shift = horizon * v * (1.0 + 1e-12)
             m, counts, edges, _ = _near_bins(s, sy, load, T, alpha, x_cut, shift, near_mask, near, bins)
         c_far = _far_first(s, sy, steps0, v, rng, T, alpha, dt, x_cut, p_cut, shift, horizon, marks)
-        c_near = _near_first(s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, dt,
-                             horizon if c_far < 0 else c_far, marks)  # fmt: skip
+        c_near = _near_first(
+            s, sy, near, bins, m, counts, edges, steps0, v, rng, T, alpha, dt, horizon if c_far < 0 else c_far, marks
+        )
         if 0 <= c_near < c_far:  # the far activation comes later: it is not this stretch's
             for i in range(n):
                 if marks[i] and sy[i] - (s[i] + load) - shift >= x_cut:
