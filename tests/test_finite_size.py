@@ -5,6 +5,7 @@ import re
 import subprocess
 
 import numpy as np
+import pandas as pd
 import pytest
 import yaml
 
@@ -127,3 +128,20 @@ def test_the_answer_reads_the_trend_against_the_tolerance():
     assert fs.answer(sigma_c | {"x_inf": 0.807}, 64.0, 0.815)["L_within"] == pytest.approx(0.5 / 0.0075, rel=0.01)
     assert not fs.answer(near | {"stable": False}, 128.0, 1.45)["form_ok"]
     assert not fs.answer(near | {"p_value": 0.001}, 128.0, 1.45)["form_ok"]
+
+
+def test_a_rising_curves_sigma_c_is_not_judged_a_flat_ones_is():
+    """The verdict judges sigma_c against the paper only for a flat T = 0 curve; so does the study."""
+    L = np.array([32, 64, 128])
+    sizes = pd.DataFrame(
+        {
+            "family": "f",
+            "L": L,
+            "sigma_c_T0": 0.81 - 0.1 / L,
+            "sigma_c_T0_err": 1e-4,
+            "paper_sigma_c": 0.8095,
+            "T0_shape": "power_law",
+        }
+    )
+    assert fs.extrapolations(sizes)["answer"].tolist() == ["not judged"]
+    assert fs.extrapolations(sizes.assign(T0_shape="flat"))["answer"].tolist() == ["within"]

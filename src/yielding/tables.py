@@ -273,7 +273,9 @@ TABLES = (
         "z_theory with the theory (the paper's sigma_c). The answer, if the trend holds: within (the largest L "
         "run already lies within the verdict's tolerance, 10 % of an exponent or 0.005 of sigma_c), approaches "
         "(the limit does, from L_within on), misses (the limit lies beyond the tolerance by more than two of its "
-        "errors: finite size is not what holds it back), undecided (within two errors of the tolerance). "
+        "errors: finite size is not what holds it back), undecided (within two errors of the tolerance), "
+        "not judged (the sigma_c of a family whose T = 0 curve is not flat, which the verdict does not judge "
+        "either). "
         "form_ok is false where the correction form itself is in doubt over these sizes (the fit without the "
         "smallest L disagrees, or chi2's p-value is below 0.01).",
         "snakemake sizes --cores 2 --configfile config/sizes.yaml",

@@ -94,7 +94,8 @@ def extrapolations(sizes: pd.DataFrame, omega: float = 1.0) -> pd.DataFrame:
     """One row per model (``family``) and quantity of :data:`QUANTITIES`: the extrapolation with its
     check (:func:`with_check`) over the family's sizes, the theory's value (or the paper's, for
     sigma_c), ``z_theory = (x_inf - theory) / x_inf_err``, the value at the largest size, and
-    what the trend says of it (:func:`answer`). ``sizes``: one row per family and
+    what the trend says of it (:func:`answer`; ``not judged`` for the sigma_c of a family whose
+    T = 0 curve is not flat, which the verdict does not judge either). ``sizes``: one row per family and
     L with the summary's exponent columns (:func:`yielding.analysis.summary.exponents`)."""
     out = []
     for family, group in sizes.groupby("family", sort=False):
@@ -110,6 +111,8 @@ def extrapolations(sizes: pd.DataFrame, omega: float = 1.0) -> pd.DataFrame:
             last = group.dropna(subset=[value]).sort_values("L").iloc[-1]
             row |= {"L_max": int(last["L"]), "at_L_max": float(last[value])}
             row |= answer(row, row["L_max"], row["at_L_max"])
+            if name == "sigma_c" and not (group.get("T0_shape", pd.Series(dtype=str)) == "flat").all():
+                row |= {"answer": "not judged", "L_within": math.nan}  # as the verdict: only a flat curve's sigma_c
             out.append(row | {"sizes": " ".join(str(int(v)) for v in group["L"])})
     return pd.DataFrame(out)
 
