@@ -25,6 +25,20 @@ def test_the_records_are_the_schemas_kinds():
     assert all(name == kind.name for name, kind in KINDS.items())
 
 
+def test_each_kind_draws_with_its_own_module():
+    """``FigureKind.draw`` calls ``yielding.figures.KIND.KIND``: each kind has that function, and
+    the config check, which every job runs, has not imported a figure module or matplotlib."""
+    import importlib
+    import subprocess
+    import sys
+
+    for name in KINDS:
+        assert callable(getattr(importlib.import_module(f"yielding.figures.{name}"), name))
+    probe = "import sys, yielding.config; print(sorted(m for m in sys.modules if 'matplotlib' in m or '.figures' in m))"
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
 def test_every_fit_a_kind_draws_is_a_fit_rules_output():
     rules = (ROOT / "workflow" / "rules" / "fit.smk").read_text()
     made = set(re.findall(r'layout\.fit\(RESULTS, "\{scene\}", "(\w+)"\)', rules))

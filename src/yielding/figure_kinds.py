@@ -3,11 +3,12 @@ fits it draws, what the config check asks of it, and which fit records the repor
 
 A kind is named in the schema's ``figure.kind`` enum with a branch of its own in ``figure.allOf``
 (its keys); ``tests/test_figure_kinds.py`` holds the two to :data:`KINDS`. Drawing imports
-matplotlib and pandas, so :attr:`FigureKind.draw` imports its module when called: the config
+matplotlib and pandas, so :meth:`FigureKind.draw` imports its module when called: the config
 check, which every job runs, imports neither.
 """
 
 import dataclasses
+import importlib
 from collections.abc import Callable
 
 from . import layout
@@ -20,8 +21,8 @@ from .scenes import grid_values
 
 @dataclasses.dataclass(frozen=True)
 class FigureKind:
-    """``draw(name, spec, inputs, pdf)`` draws from ``inputs(results, fig, spec, scenes)``, the
-    files in the order it reads them; ``fits``: the fit tables of each of its scenes it draws
+    """:meth:`draw` draws from ``inputs(results, fig, spec, scenes)``, the files in the order it
+    reads them; ``fits``: the fit tables of each of its scenes it draws
     (``layout.fit`` names, made by the fit rules, gathered by the summary); ``check(fig, spec,
     scenes)`` raises :class:`ConfigError` where its scenes cannot give the figure;
     ``one_per_scene``: its scenes' fits take their settings from it, so no other figure of the
@@ -29,7 +30,6 @@ class FigureKind:
     records whose rows (among its inputs) the report states."""
 
     name: str
-    draw: Callable[[str, dict, list[str], str], None]
     inputs: Callable[[str, str, dict, dict], list[str]]
     check: Callable[[str, dict, dict], None]
     fits: tuple[str, ...] = ()
@@ -37,15 +37,14 @@ class FigureKind:
     judged: bool = True
     reports: tuple[type[Record], ...] = ()
 
+    def draw(self, name: str, spec: dict, inputs: list[str], pdf: str) -> None:
+        """Draw figure ``name`` with the kind's function, ``yielding.figures.KIND.KIND``, imported
+        here and not before."""
+        getattr(importlib.import_module(f"{__package__}.figures.{self.name}"), self.name)(name, spec, inputs, pdf)
+
 
 def _where(fig: str, spec: dict, i: int = 0) -> str:
     return f"figures.{fig}.scenes[{i}] = {spec['scenes'][i]!r}"
-
-
-def _draw_flow_collapse(name, spec, inputs, pdf):
-    from .figures.flow_collapse import flow_collapse
-
-    flow_collapse(name, spec, inputs, pdf)
 
 
 def _flow_collapse_inputs(results, fig, spec, scenes):
@@ -64,12 +63,6 @@ def _check_flow_collapse(fig, spec, scenes):
     positive_range(spec, f"figures.{fig}", "effective_beta")
     if "effective_beta" in spec and 0 not in temps:
         raise ConfigError(f"config key figures.{fig}.effective_beta: needs T = 0 in the scene's temperatures")
-
-
-def _draw_trajectory(name, spec, inputs, pdf):
-    from .figures.trajectory import trajectory
-
-    trajectory(name, spec, inputs, pdf)
 
 
 def _trajectory_inputs(results, fig, spec, scenes):
@@ -97,12 +90,6 @@ def _scene_fit_inputs(*extra: str):
         ]
 
     return inputs
-
-
-def _draw_collapse_quality(name, spec, inputs, pdf):
-    from .figures.collapse_quality import collapse_quality
-
-    collapse_quality(name, spec, inputs, pdf)
 
 
 def _check_collapse_quality(fig, spec, scenes):
@@ -135,32 +122,18 @@ def _check_scaled(fig, spec, scenes):
             )
 
 
-def _draw_js_form(name, spec, inputs, pdf):
-    from .figures.js_form import js_form
-
-    js_form(name, spec, inputs, pdf)
-
-
-def _draw_master_curve(name, spec, inputs, pdf):
-    from .figures.master_curve import master_curve
-
-    master_curve(name, spec, inputs, pdf)
-
-
 KINDS = {
     kind.name: kind
     for kind in (
         FigureKind(
             "flow_collapse",
-            _draw_flow_collapse,
             _flow_collapse_inputs,
             _check_flow_collapse,
             reports=(FlowCollapseFit, T0Fit),
         ),
-        FigureKind("trajectory", _draw_trajectory, _trajectory_inputs, _check_trajectory),
+        FigureKind("trajectory", _trajectory_inputs, _check_trajectory),
         FigureKind(
             "collapse_quality",
-            _draw_collapse_quality,
             _scene_fit_inputs("collapse_landscape"),
             _check_collapse_quality,
             fits=("collapse",),
@@ -170,7 +143,6 @@ KINDS = {
         ),
         FigureKind(
             "js_form",
-            _draw_js_form,
             _scene_fit_inputs(),
             _check_scaled,
             fits=("T0", "johnson_samwer"),
@@ -179,7 +151,6 @@ KINDS = {
         ),
         FigureKind(
             "master_curve",
-            _draw_master_curve,
             _scene_fit_inputs(),
             _check_scaled,
             fits=("T0", "master_curve"),

@@ -1,5 +1,6 @@
 """The commands that check and plan: check-config, estimate, calibrate-kernels, and the tables
-of the accuracy and finite-size studies."""
+of the accuracy and finite-size studies. Each imports :mod:`yielding.composed` (and with it
+pandas) itself: the parser that every simulation job builds imports this module."""
 
 import json
 from pathlib import Path
