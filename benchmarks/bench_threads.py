@@ -2,13 +2,13 @@
 
 At each L, for 1 and for more threads (FFTW plans made for that count, FFTW_MEASURE): the bare
 FFT pair (forward + inverse), the Hamiltonian model's step (cuspy, T > 0: pair, kernel multiply
-and the serial Numba pass) and the finite-event EPM's fixed step (T > 0, gdot = 0.1, a flowing
-state, whose relaxation takes a pair most steps: ``epm_fft_share``). Threads and kinds
-alternate batch by batch, so that the
-host's drift falls on all alike; each measurement is the median over its batches, and the
-ratio ``1 thread / n threads`` is the speed-up of the row, as ``yielding estimate`` uses it
-(:data:`yielding.cost.THREAD_FRACTION`). The Numba passes stay serial: ``hamiltonian_pass_us``
-is the step less the pair, which threads do not touch.
+and the Numba pass, over as many Numba threads) and the finite-event EPM's fixed step (T > 0,
+gdot = 0.1, a flowing state, whose relaxation takes a pair most steps: ``epm_fft_share``).
+Threads and kinds alternate batch by batch, so that the host's drift falls on all alike; each
+measurement is the median over its batches, and the ratio ``1 thread / n threads`` is the
+speed-up of the row, as ``yielding estimate`` uses it (:data:`yielding.cost.THREAD_FRACTION`).
+``hamiltonian_pass_us`` is the step less the pair; the EPM's passes stay serial (one random
+stream, drawn in site order).
 
     python benchmarks/bench_threads.py [--sizes 256 512 1024 2048] [--threads 1 2] [--seconds 1.0]
 """

@@ -1,5 +1,6 @@
-"""FFTW threads (a scene's ``threads``): each thread count reproducible bit for bit, counts agreeing
-within errors, and wisdom that plans its own thread count only."""
+"""Threads (a scene's ``threads``: FFTW's, and Numba's for the Hamiltonian pass): each thread count
+reproducible bit for bit, counts agreeing within errors, the threaded pass updating each site as
+the serial one, and wisdom that plans its own thread count only."""
 
 import hashlib
 import subprocess
@@ -12,6 +13,7 @@ import pytest
 from yielding import eshelby, layout
 from yielding.config import accuracy, model_defaults
 from yielding.models import MODELS
+from yielding.models.hamiltonian import POTENTIALS, _stepper
 from yielding.simulate import simulate_point
 
 POINTS = {  # (model, params, T, drive): a lattice point of each model whose relaxation takes FFT pairs
@@ -47,6 +49,8 @@ def test_two_runs_at_two_threads_are_the_same_bit_for_bit(threads, name):
     for _ in range(2):
         system = MODELS[model].make_system({**model_defaults(model), **params}, T, drive, seed=7)
         assert system.fft.threads == 2
+        if model == "hamiltonian":  # and its per-site pass runs over Numba's threads
+            assert system._step is _stepper(POTENTIALS.index(system.params["potential"]), True)
         runs.append((system.advance(40), _state_digest(system)))
     assert np.array_equal(runs[0][0], runs[1][0]) and runs[0][1] == runs[1][1]
 
@@ -67,6 +71,40 @@ def test_one_and_two_threads_agree_within_errors(threads, name):
     diff = rows[2][obs] - rows[1][obs]
     err = np.hypot(rows[1][f"{obs}_err"], rows[2][f"{obs}_err"])
     assert abs(diff) < Z * err, f"{name}: {rows[2][obs]} at 2 threads against {rows[1][obs]} at 1 (error {err:.2g})"
+
+
+@pytest.mark.parametrize("potential", ["cuspy", "smooth"])
+@pytest.mark.parametrize("T", [0.0, 0.01])
+@pytest.mark.parametrize("L", [8, 36])
+def test_the_threaded_pass_updates_each_site_as_the_serial_one(L, T, potential):
+    """One Hamiltonian pass, threaded and serial, from the same state and field: every site's
+    strain and interval agree to the bit (the same arithmetic per site), the sums agree within
+    rounding (N ulps of their terms' scale), and the threaded pass gives the same bits on one
+    Numba thread as on two (its sums go block by block, in block order). L = 36 ends in a
+    partial block of sites, L = 8 is one block."""
+    import numba
+
+    system = MODELS["hamiltonian"].make_system({**model_defaults("hamiltonian"), "L": L}, 0.0, 0.5, seed=5)
+    rng = np.random.default_rng(L)
+    field = rng.normal(0.0, 2.0, L * L)  # strong enough that many sites leave their interval
+    noise = rng.normal(0.0, 0.1, L * L) if T > 0 else None
+    start = {name: getattr(system, name).copy() for name in ("e", "el", "er", "k")}
+
+    def one_pass(threaded, numba_threads=1):
+        arrays = {name: value.copy() for name, value in start.items()}
+        numba.set_num_threads(numba_threads)
+        sums = _stepper(POTENTIALS.index(potential), threaded)(
+            arrays["e"], field, arrays["el"], arrays["er"], arrays["k"], np.uint64(system.key), 0.5, 0.5, 1.0, noise
+        )
+        return arrays, sums
+
+    serial, sums = one_pass(False)
+    assert (serial["k"] != start["k"]).sum() > L  # the bookkeeping ran
+    for n in (1, min(2, numba.config.NUMBA_NUM_THREADS)):
+        threaded, tsums = one_pass(True, n)
+        assert all(np.array_equal(serial[name], threaded[name]) for name in serial)
+        assert tsums == pytest.approx(sums, rel=0, abs=L * L * 1e-15 * (1 + abs(sums[0]) + abs(sums[1])))
+        assert tsums == one_pass(True, 1)[1]
 
 
 def test_wisdom_plans_its_own_thread_count_only(tmp_path):

@@ -21,7 +21,10 @@ from the literal smooth form, whose sigma_c is at most A max(Delta)/(2 pi) = A/p
 A step is: forward FFT of e, multiply by ``G_q / N``, inverse FFT (FFTW plans made once:
 :class:`yielding.eshelby.EshelbyFFT`), then one fused Numba pass over the sites for the
 force, the Euler update, the thermal noise, the interval bookkeeping (a loop, as a site may
-cross several intervals in one step) and the sum of f for the strain rate. The thermal
+cross several intervals in one step) and the sum of f for the strain rate. With FFTW plans
+for more than one thread (a scene's ``threads``) the pass runs over as many Numba threads,
+block by block; each site is updated by the same arithmetic, and only the rounding of the
+sums differs (added per block, in block order: the result does not depend on the count). The thermal
 normals are drawn in bulk, several steps at a time, from the point's
 ``numpy.random.Generator``. At T = 0 the pass draws nothing and instead records
 ``sum_i (de_i/dt)^2``: when its root falls below ``ARREST_RATE`` in every step of a sample, the finite system
@@ -38,6 +41,7 @@ import functools
 import math
 
 import numpy as np
+from numba import prange
 
 from ..disorder import initial_intervals, width
 from ..errors import NonFiniteState
@@ -45,7 +49,7 @@ from ..eshelby import EshelbyFFT, eshelby_kernel
 from ..noise import stream
 from ..sources import njit
 from ..trig import sin_2pi
-from .contract import STARTUP_SECONDS, SystemBase, check_lattice
+from .contract import STARTUP_SECONDS, SystemBase, check_lattice, numba_threads
 
 POTENTIALS = ("cuspy", "smooth")
 CUSPY, SMOOTH = range(2)
@@ -69,74 +73,107 @@ def disorder_key(seed: int) -> int:
 
 
 @functools.cache
-def _stepper(potential: int):
-    """The compiled per-site pass for one potential (a compile-time constant of the closure).
+def _stepper(potential: int, threaded: bool = False):
+    """The compiled per-site pass for one potential (a compile-time constant of the closure),
+    serial or over Numba's threads (``threaded``).
 
-    Longer than most functions here, by design: the update of every site and the walk of the
-    sites that left their interval are one compiled pass over the lattice, so that the update
-    loop vectorises and each site is read once per step.
+    Sites go in blocks of ``BLOCK``. The serial pass carries its sums from block to block; the
+    threaded one gives each block its own partial sums and adds them in block order, so its
+    result does not depend on how many threads run it (nor on their schedule), only the sums'
+    rounding differs from the serial pass's.
     """
 
-    @njit(cache=True, fastmath=FASTMATH, error_model="numpy")
-    def step(e, field, el, er, k, key, sigma, dt, amplitude, noise):
-        """One Euler-Maruyama step of every site, given the elastic ``field`` of ``e``.
+    @njit(cache=True, fastmath=FASTMATH, error_model="numpy", inline="always")
+    def block(start, size, e, field, el, er, k, key, sigma, dt, amplitude, noise, sum_f, sum_v2):
+        """One Euler-Maruyama step of the sites ``start .. start + size - 1``, given the elastic
+        ``field`` of ``e``.
 
-        ``noise`` holds each site's ``sqrt(2 T dt) N(0, 1)``; ``noise=None`` (T = 0) compiles
-        a variant that adds none. Sites go in blocks of ``BLOCK``: a branch-free (SIMD)
-        update of the block, then, only if a site left its interval, the bookkeeping of that
-        block while it is still in cache. Returns ``(sum_i f_i, sum_i (de_i/dt)^2)``, the
-        latter only at T = 0 (0 otherwise).
+        Longer than most functions here, by design: a branch-free (SIMD) update of the block,
+        then, only if a site left its interval, the bookkeeping of that block while it is still
+        in cache. ``noise`` holds each site's ``sqrt(2 T dt) N(0, 1)``; ``noise=None`` (T = 0)
+        compiles a variant that adds none. Returns ``sum_f + sum_i f_i`` and ``sum_v2 + sum_i
+        (de_i/dt)^2``, the latter only at T = 0 (unchanged otherwise).
         """
-        n = e.size
-        sum_f = 0.0
-        sum_v2 = 0.0
-        for start in range(0, n, BLOCK):
-            size = min(BLOCK, n - start)
-            crossed = 0
+        crossed = 0
+        for j in range(size):
+            i = np.uint64(start + j)  # unsigned: no wrap-around test, so the loop vectorises
+            lo = el[i]
+            hi = er[i]
+            w = hi - lo
+            z = lo + 0.5 * w - e[i]
+            if potential == CUSPY:
+                f = amplitude * z
+            else:
+                f = amplitude * w * (0.5 / math.pi) * sin_2pi(z / w)
+            sum_f += f
+            v = f + field[i] + sigma
+            ei = e[i] + dt * v
+            if noise is not None:
+                ei += noise[i]
+            else:
+                sum_v2 += v * v
+            crossed += (ei >= hi) | (ei < lo)
+            e[i] = ei
+        if crossed:
             for j in range(size):
-                i = np.uint64(start + j)  # unsigned: no wrap-around test, so the loop vectorises
+                i = np.uint64(start + j)
+                ei = e[i]
                 lo = el[i]
                 hi = er[i]
-                w = hi - lo
-                z = lo + 0.5 * w - e[i]
-                if potential == CUSPY:
-                    f = amplitude * z
-                else:
-                    f = amplitude * w * (0.5 / math.pi) * sin_2pi(z / w)
-                sum_f += f
-                v = f + field[i] + sigma
-                ei = e[i] + dt * v
-                if noise is not None:
-                    ei += noise[i]
-                else:
-                    sum_v2 += v * v
-                crossed += (ei >= hi) | (ei < lo)
-                e[i] = ei
-            if crossed:
-                for j in range(size):
-                    i = np.uint64(start + j)
-                    ei = e[i]
-                    lo = el[i]
-                    hi = er[i]
-                    if ei >= hi or ei < lo:
-                        if not abs(ei - lo) < MAX_JUMP:  # inf or a blow-up: the walk would never end;
-                            e[i] = np.nan  # NaN instead, which the run's finiteness check reports
-                            continue
-                        kk = k[i]
-                        while ei >= hi:
-                            kk += 1
-                            lo = hi
-                            hi = lo + width(key, i, kk)
-                        while ei < lo:
-                            kk -= 1
-                            hi = lo
-                            lo = hi - width(key, i, kk)
-                        k[i] = kk
-                        el[i] = lo
-                        er[i] = hi
+                if ei >= hi or ei < lo:
+                    if not abs(ei - lo) < MAX_JUMP:  # inf or a blow-up: the walk would never end;
+                        e[i] = np.nan  # NaN instead, which the run's finiteness check reports
+                        continue
+                    kk = k[i]
+                    while ei >= hi:
+                        kk += 1
+                        lo = hi
+                        hi = lo + width(key, i, kk)
+                    while ei < lo:
+                        kk -= 1
+                        hi = lo
+                        lo = hi - width(key, i, kk)
+                    k[i] = kk
+                    el[i] = lo
+                    er[i] = hi
         return sum_f, sum_v2
 
-    return step
+    if not threaded:
+
+        @njit(cache=True, fastmath=FASTMATH, error_model="numpy")
+        def step(e, field, el, er, k, key, sigma, dt, amplitude, noise):
+            """One step of every site (:func:`block`, block after block); returns ``(sum_i f_i,
+            sum_i (de_i/dt)^2)``, the latter only at T = 0 (0 otherwise)."""
+            n = e.size
+            sum_f = 0.0
+            sum_v2 = 0.0
+            for start in range(0, n, BLOCK):
+                sum_f, sum_v2 = block(
+                    start, min(BLOCK, n - start), e, field, el, er, k, key, sigma, dt, amplitude, noise, sum_f, sum_v2
+                )
+            return sum_f, sum_v2
+
+        return step
+
+    @njit(cache=True, fastmath=FASTMATH, error_model="numpy", parallel=True)
+    def step_threaded(e, field, el, er, k, key, sigma, dt, amplitude, noise):
+        """:func:`block` of every block over Numba's threads, its partial sums added in block order."""
+        n = e.size
+        blocks = (n + BLOCK - 1) // BLOCK
+        parts = np.zeros((blocks, 2))
+        for b in prange(blocks):
+            start = b * BLOCK
+            parts[b, 0], parts[b, 1] = block(
+                start, min(BLOCK, n - start), e, field, el, er, k, key, sigma, dt, amplitude, noise, 0.0, 0.0
+            )
+        sum_f = 0.0
+        sum_v2 = 0.0
+        for b in range(blocks):
+            sum_f += parts[b, 0]
+            sum_v2 += parts[b, 1]
+        return sum_f, sum_v2
+
+    return step_threaded
 
 
 @njit(cache=True)
@@ -170,7 +207,7 @@ class HamiltonianSystem(SystemBase):
             initial_intervals(np.uint64(self.key), self.N, self.el, self.er)
         else:
             self.set_state(state)
-        self._step = _stepper(POTENTIALS.index(params["potential"]))
+        self._step = _stepper(POTENTIALS.index(params["potential"]), numba_threads(self.fft.threads))
         self.thermal = self.T > 0.0
         self._noise = np.empty((max(1, NOISE_BUFFER // self.N) if self.thermal else 0, self.N))  # drawn ahead
         self._row = len(self._noise)  # empty: refill before the first step
