@@ -60,19 +60,6 @@ def check_lattice(L: int, state: dict) -> None:
         raise ValueError(f"state is for L = {int(state['L'])}, the system has L = {L}")
 
 
-def numba_threads(threads: int) -> bool:
-    """Run a system's threaded Numba passes on ``threads`` threads (at most the cores Numba
-    found, ``NUMBA_NUM_THREADS``: more would only wait for each other); True if that is more
-    than one, when a system takes its threaded passes. Their results do not depend on the
-    count."""
-    import numba
-
-    n = min(int(threads), numba.config.NUMBA_NUM_THREADS)
-    if n > 1:
-        numba.set_num_threads(n)
-    return threads > 1
-
-
 def missing(module) -> list[str]:
     """The names of the model contract that ``module`` lacks (none for a model)."""
     return [name for name in MODULE_ATTRIBUTES if not hasattr(module, name)]

@@ -49,7 +49,7 @@ from ..eshelby import EshelbyFFT, eshelby_kernel
 from ..noise import stream
 from ..sources import njit
 from ..trig import sin_2pi
-from .contract import STARTUP_SECONDS, SystemBase, check_lattice, numba_threads
+from .contract import STARTUP_SECONDS, SystemBase, check_lattice
 
 POTENTIALS = ("cuspy", "smooth")
 CUSPY, SMOOTH = range(2)
@@ -176,6 +176,18 @@ def _stepper(potential: int, threaded: bool = False):
     return step_threaded
 
 
+def _numba_threads(threads: int) -> bool:
+    """Give the threaded pass ``threads`` Numba threads, at most the cores Numba found
+    (``NUMBA_NUM_THREADS``: more would only wait for each other). Returns whether the system
+    takes the threaded pass (``threads > 1``), whose result does not depend on the count."""
+    import numba
+
+    n = min(int(threads), numba.config.NUMBA_NUM_THREADS)
+    if n > 1:
+        numba.set_num_threads(n)
+    return threads > 1
+
+
 @njit(cache=True)
 def _fill_normals(rng, out, scale):
     for i in range(out.size):
@@ -207,7 +219,7 @@ class HamiltonianSystem(SystemBase):
             initial_intervals(np.uint64(self.key), self.N, self.el, self.er)
         else:
             self.set_state(state)
-        self._step = _stepper(POTENTIALS.index(params["potential"]), numba_threads(self.fft.threads))
+        self._step = _stepper(POTENTIALS.index(params["potential"]), _numba_threads(self.fft.threads))
         self.thermal = self.T > 0.0
         self._noise = np.empty((max(1, NOISE_BUFFER // self.N) if self.thermal else 0, self.N))  # drawn ahead
         self._row = len(self._noise)  # empty: refill before the first step
