@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 from yielding.config import model_defaults
+from yielding.cost import thread_fractions
 from yielding.models import MODELS
 from yielding.provenance import write_table
 
@@ -95,6 +96,8 @@ def main():
     rows = [row for L in args.sizes for row in measure(L, args.threads, args.seconds)]
     table = pd.DataFrame(rows).assign(load_1min=os.getloadavg()[0])
     print(table.to_markdown(index=False, floatfmt=".3g"))
+    if 2 in args.threads:
+        print("yielding.cost.THREAD_FRACTION from this table:", thread_fractions(table))
     write_table(table, args.out, depends=DEPENDS)
 
 

@@ -137,6 +137,17 @@ def test_a_thread_count_below_one_is_refused():
     assert eshelby._THREADS["n"] == 1
 
 
+def test_the_estimate_uses_the_committed_thread_benchmark():
+    """The parallel fractions the estimate uses are those of the committed benchmark table
+    (reference/bench_threads.parquet), as :func:`yielding.cost.thread_fractions` reads them."""
+    import pandas as pd
+
+    from yielding import cost
+
+    table = pd.read_parquet(Path(__file__).parents[1] / "reference" / "bench_threads.parquet")
+    assert cost.thread_fractions(table) == cost.THREAD_FRACTION
+
+
 def test_the_estimate_follows_the_threads(monkeypatch):
     """A scene's `threads` n: its points' wall time is the recorded one over S(L, n) (Amdahl's law
     through the benchmark's parallel fraction), its jobs hold n cores each, and one thread, or a

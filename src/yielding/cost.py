@@ -52,16 +52,26 @@ RECORD_COLUMNS = (
     "threads",
 )
 
-# The parallel fraction p of a lattice step with FFTW threads, by model and L: Amdahl's
-# S(n) = 1 / (1 - p + p / n) through the 2-thread speed-up S2 of the step measured by
-# benchmarks/bench_threads.py (p = 2 (1 - 1 / S2), at least 0), rounded; between sizes linear
-# in log L, beyond them the nearest size's. From reference/bench_threads.parquet, made on an idle
-# 2-core host (its load_average); the serial Numba passes keep p small below L = 2048. Rerun it
-# where the jobs run.
+# The parallel fraction p of a lattice step with threads (FFTW's, and Numba's for the
+# Hamiltonian pass), by model and L: Amdahl's S(n) = 1 / (1 - p + p / n) through the 2-thread
+# speed-up S2 of the step measured by benchmarks/bench_threads.py (:func:`thread_fractions`);
+# between sizes linear in log L, beyond them the nearest size's. From
+# reference/bench_threads.parquet (a test holds them to it). Rerun it where the jobs run.
 THREAD_FRACTION = {
     "hamiltonian": {256: 0.0, 512: 0.0, 1024: 0.0, 2048: 0.44},
     "epm": {256: 0.0, 512: 0.0, 1024: 0.06, 2048: 0.2},
 }
+STEP_COLUMNS = {"hamiltonian": "hamiltonian_step_speedup", "epm": "epm_step_speedup"}  # in bench_threads' table
+
+
+def thread_fractions(table: pd.DataFrame) -> dict[str, dict[int, float]]:
+    """:data:`THREAD_FRACTION` from a table of ``benchmarks/bench_threads.py``: at each L, ``p = 2
+    (1 - 1 / S2)`` from the step's 2-thread speed-up ``S2``, at least 0, to two decimals."""
+    rows = table[table["threads"] == 2].sort_values("L")
+    return {
+        model: {int(L): round(max(0.0, 2.0 * (1.0 - 1.0 / s)), 2) for L, s in zip(rows["L"], rows[column], strict=True)}
+        for model, column in STEP_COLUMNS.items()
+    }
 
 
 def thread_speedup(model: str, L: float, threads: float) -> float:
