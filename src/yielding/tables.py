@@ -256,8 +256,8 @@ TABLES = (
         "finite_size",
         "Finite size: the numbers at each L",
         "The three scenes whose collapse misses the paper's (the cuspy and the smooth Hamiltonian model, the "
-        "finite-event EPM), each at four lattice sizes with every other setting as in the default, and the "
-        "instantaneous EPM at T = 0 up to L = 512: at each L the T = 0 sigma_c and beta, the free collapse "
+        "finite-event EPM), each at four lattice sizes with every other setting as in the default: at each L "
+        "the T = 0 sigma_c and beta, the free collapse "
         "fit's psi and 1/alpha with their errors, and the verdict's criteria. The picture sets each against 1/L, "
         "with its extrapolation (squares at 1/L = 0, open where the check without the smallest L fails) and the "
         "theory's value dashed.",
