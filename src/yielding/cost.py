@@ -58,8 +58,8 @@ RECORD_COLUMNS = (
 # between sizes linear in log L, beyond them the nearest size's. From
 # reference/bench_threads.parquet (a test holds them to it). Rerun it where the jobs run.
 THREAD_FRACTION = {
-    "hamiltonian": {256: 0.0, 512: 0.0, 1024: 0.0, 2048: 0.44},
-    "epm": {256: 0.0, 512: 0.0, 1024: 0.06, 2048: 0.2},
+    "hamiltonian": {256: 0.0, 512: 0.1, 1024: 0.63, 2048: 0.35},
+    "epm": {256: 0.0, 512: 0.03, 1024: 0.31, 2048: 0.36},
 }
 STEP_COLUMNS = {"hamiltonian": "hamiltonian_step_speedup", "epm": "epm_step_speedup"}  # in bench_threads' table
 
