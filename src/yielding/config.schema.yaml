@@ -441,7 +441,8 @@ $defs:
         default: 1
         description: >
           threads of each of the scene's jobs (lattice models: FFTW's threads for the FFT pair,
-          the rule's threads and the SLURM CPUs); a result is the same bit for bit at a given
+          Numba's for the Hamiltonian model's per-site pass, the rule's threads and the SLURM
+          CPUs); a result is the same bit for bit at a given
           wisdom and thread count, and differs in rounding between counts. Threads can pay on
           large lattices with free cores only (benchmarks/bench_threads.py); 1 keeps every result as before
       theory: {$ref: "#/$defs/theory"}
